@@ -1,0 +1,70 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.21)
+project(freqmc VERSION 0.1.0 DESCRIPTION "Frequency analysis of Monte-Carlo and other numerical integration schemes" LANGUAGES CXX)
+
+option(FREQMC_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(FREQMC_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(FREQMC_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(FREQMC_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
+option(FREQMC_OPENMP "Build tests, benchmarks and examples with OpenMP" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(FFTW3 QUIET)
+
+# The library: headers only. freqmc::freqmc needs Eigen; freqmc::fftw adds FFTW3 (GPL-2+).
+add_library(freqmc INTERFACE)
+add_library(freqmc::freqmc ALIAS freqmc)
+target_include_directories(freqmc INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(freqmc INTERFACE cxx_std_17)
+target_link_libraries(freqmc INTERFACE Eigen3::Eigen)
+
+if(TARGET FFTW3::fftw3)
+  add_library(freqmc_fftw INTERFACE)
+  add_library(freqmc::fftw ALIAS freqmc_fftw)
+  target_link_libraries(freqmc_fftw INTERFACE freqmc FFTW3::fftw3)
+endif()
+
+if(FREQMC_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(FREQMC_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/freqmc")
+  install(DIRECTORY include/ DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+  install(TARGETS freqmc EXPORT freqmcTargets)
+  install(EXPORT freqmcTargets NAMESPACE freqmc:: DESTINATION "${FREQMC_CMAKE_DIR}")
+  configure_package_config_file(cmake/freqmcConfig.cmake.in "${PROJECT_BINARY_DIR}/freqmcConfig.cmake"
+    INSTALL_DESTINATION "${FREQMC_CMAKE_DIR}")
+  write_basic_package_version_file("${PROJECT_BINARY_DIR}/freqmcConfigVersion.cmake"
+    COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  install(FILES "${PROJECT_BINARY_DIR}/freqmcConfig.cmake" "${PROJECT_BINARY_DIR}/freqmcConfigVersion.cmake"
+    cmake/FindFFTW3.cmake DESTINATION "${FREQMC_CMAKE_DIR}")
+  install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/freqmc")
+endif()
+
+# Flags for what this project compiles itself (consumers choose their own).
+if(PROJECT_IS_TOP_LEVEL)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  add_library(freqmc_project_options INTERFACE)
+  target_compile_options(freqmc_project_options INTERFACE
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wno-psabi>)
+  if(FREQMC_OPENMP)
+    find_package(OpenMP REQUIRED)
+    target_link_libraries(freqmc_project_options INTERFACE OpenMP::OpenMP_CXX)
+  endif()
+endif()
+
+if(FREQMC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FREQMC_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(FREQMC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

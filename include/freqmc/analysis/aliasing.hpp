@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+// freqmc/analysis/aliasing.hpp — the error of an integrator is the aliasing at DC.
+//
+// With I_N = Σ_i w_i f(x_i) and I = f̂(0) (Durand 2011, eqs. 10–11; DESIGN §3):
+//   I_N − I = (Ŝ(0) − 1)·f̂(0) + Σ_{k≠0} f̂(k)·conj(Ŝ(k)).
+// The first term exists only when the weights do not sum to 1 (unnormalized
+// importance sampling). Truncating the sum to ‖k‖∞ ≤ K leaves a remainder of modulus
+// at most Σ_i|w_i| · Σ_{‖k‖∞>K}|f̂(k)|; that bound is reported when the integrand
+// gives a finite tail (tail_bound), and reported absent, never invented, when
+// Σ|f̂(k)| diverges (steps, disks): then the sum converges only as the limit of its
+// partial sums, which the result lists for every K' ≤ K.
+#pragma once
+
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "freqmc/core/concepts.hpp"
+#include "freqmc/core/frequency.hpp"
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/core/summation.hpp"
+#include "freqmc/spectrum/direct.hpp"
+
+namespace freqmc {
+
+/// The estimate I_N = Σ_i w_i f(x_i) (compensated sum).
+template <class Pattern, class F>
+double estimate(const Pattern& pattern, const F& f) {
+  detail::require_pattern<Pattern>();
+  detail::require_integrand<F>();
+  static_assert(F::dimension == std::decay_t<Pattern>::dimension,
+                "freqmc: the integrand and the pattern have different dimensions");
+  const auto view = detail::as_view(pattern);
+  CompensatedSum sum;
+  for (std::size_t i = 0; i < view.size(); ++i) sum.add(view.weight(i) * static_cast<double>(f(view.point(i))));
+  return sum.value();
+}
+
+/// The error I_N − I, measured directly.
+template <class Pattern, class F>
+double integration_error(const Pattern& pattern, const F& f) {
+  detail::require_integral<F>();
+  return estimate(pattern, f) - static_cast<double>(f.integral());
+}
+
+/// The integrand's spectrum f̂(k) on every k of the grid.
+template <class F, int Dim = F::dimension>
+Spectrum<Dim> integrand_spectrum(const F& f, const FrequencyGrid<Dim>& grid) {
+  detail::require_coefficients<F>();
+  Spectrum<Dim> out(grid);
+  for (std::size_t flat = 0; flat < grid.size(); ++flat) out[flat] = f.coefficient(grid.frequency(flat));
+  return out;
+}
+
+/// The error computed from the spectra, over the frequencies ‖k‖∞ ≤ K.
+struct AliasingError {
+  std::int64_t K = 0;
+  /// dc_term + aliasing: the spectral prediction of I_N − I.
+  double value = 0.0;
+  /// (Ŝ(0) − 1)·f̂(0): non-zero only when the weights do not sum to 1.
+  double dc_term = 0.0;
+  /// Σ_{0<‖k‖∞≤K} f̂(k)·conj(Ŝ(k)) (real: the terms at ±k are conjugate).
+  double aliasing = 0.0;
+  /// Σ_{0<‖k‖∞≤K} |f̂(k)||Ŝ(k)|: the error if every phase interfered the worst way.
+  double worst_case = 0.0;
+  /// ≥ |(I_N − I) − value|, when a finite bound exists.
+  std::optional<double> truncation_bound;
+  /// partial_sums[m] is `value` restricted to ‖k‖∞ ≤ m, m = 0 … K: how the sum converges.
+  std::vector<double> partial_sums;
+
+  bool bounded() const noexcept { return truncation_bound.has_value(); }
+  /// What the truncation bound means, or why there is none.
+  const char* truncation() const noexcept {
+    return bounded() ? "rigorous: |error - value| <= Σ|w_i| · Σ_{‖k‖∞>K} |f̂(k)|"
+                     : "none: Σ|f̂(k)| diverges for this integrand (a discontinuity), so the spectral sum "
+                       "converges only as the limit of its partial sums (to the midpoint at a jump)";
+  }
+};
+
+/// The error as aliasing at DC, from the pattern's exact spectrum `pattern_spectrum`
+/// (computed on the grid the analysis uses) and the integrand's coefficients.
+template <class Pattern, class F, int Dim = F::dimension>
+AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& pattern_spectrum, const F& f) {
+  detail::require_pattern<Pattern>();
+  detail::require_coefficients<F>();
+  static_assert(Dim == std::decay_t<Pattern>::dimension,
+                "freqmc: the integrand and the pattern have different dimensions");
+  const FrequencyGrid<Dim>& grid = pattern_spectrum.grid();
+  const std::int64_t K = grid.bound();
+  const auto view = detail::as_view(pattern);
+
+  std::vector<CompensatedSum> shells(static_cast<std::size_t>(K) + 1);
+  CompensatedSum worst;
+  AliasingError result;
+  result.K = K;
+  for (std::size_t flat = 0; flat < grid.size(); ++flat) {
+    const Frequency<Dim> k = grid.frequency(flat);
+    const std::complex<double> fk = f.coefficient(k), sk = pattern_spectrum[flat];
+    const std::int64_t m = max_norm<Dim>(k);
+    if (m == 0) {
+      result.dc_term = (sk.real() - 1.0) * fk.real();
+      shells[0].add(result.dc_term);
+    } else {
+      shells[static_cast<std::size_t>(m)].add(fk.real() * sk.real() + fk.imag() * sk.imag());
+      worst.add(std::abs(fk) * std::abs(sk));
+    }
+  }
+  CompensatedSum running;
+  result.partial_sums.resize(shells.size());
+  for (std::size_t m = 0; m < shells.size(); ++m) {
+    running.merge(shells[m]);
+    result.partial_sums[m] = running.value();
+  }
+  result.value = result.partial_sums.back();
+  result.aliasing = result.value - result.dc_term;
+  result.worst_case = worst.value();
+  if constexpr (has_tail_bound_v<F>) {
+    CompensatedSum mass;
+    for (std::size_t i = 0; i < view.size(); ++i) mass.add(std::abs(view.weight(i)));
+    result.truncation_bound = detail::rounded_up(mass.value() * static_cast<double>(f.tail_bound(K)));
+  }
+  return result;
+}
+
+/// The error as aliasing at DC over the frequencies of `grid` (the pattern's
+/// spectrum computed exactly).
+template <class Pattern, class F, int Dim = F::dimension>
+AliasingError aliasing_error(const Pattern& pattern, const F& f, const FrequencyGrid<Dim>& grid) {
+  return aliasing_error(pattern, direct_spectrum(pattern, grid), f);
+}
+
+/// Which frequencies make the error: f̂(k)·conj(Ŝ(k)) at k ≠ 0, and the DC term
+/// (Ŝ(0) − 1)·f̂(0) at k = 0. Their sum over the grid is aliasing_error(...).value.
+template <class Pattern, class F, int Dim = F::dimension>
+Spectrum<Dim> error_contributions(const Pattern& pattern, const F& f, const FrequencyGrid<Dim>& grid) {
+  detail::require_coefficients<F>();
+  Spectrum<Dim> out = direct_spectrum(pattern, grid);
+  for (std::size_t flat = 0; flat < grid.size(); ++flat) {
+    const Frequency<Dim> k = grid.frequency(flat);
+    const std::complex<double> fk = f.coefficient(k);
+    out[flat] = max_norm<Dim>(k) == 0 ? (out[flat] - 1.0) * fk : fk * std::conj(out[flat]);
+  }
+  return out;
+}
+
+}  // namespace freqmc

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// freqmc/core/error.hpp — the library's exception and its precondition macro.
+#pragma once
+
+#include <cassert>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace freqmc {
+
+/// Thrown for bad input: the message names the parameter and the value.
+class invalid_argument : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+namespace detail {
+
+/// Builds a message from its parts (numbers printed with 17 significant digits)
+/// and throws freqmc::invalid_argument.
+template <class... Parts>
+[[noreturn]] void fail(const Parts&... parts) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "freqmc: ";
+  (os << ... << parts);
+  throw invalid_argument(os.str());
+}
+
+}  // namespace detail
+}  // namespace freqmc
+
+/// Precondition checks inside hot loops. Define FREQMC_ASSERT before including
+/// any freqmc header to route them elsewhere (or to nothing).
+#ifndef FREQMC_ASSERT
+#define FREQMC_ASSERT(condition) assert(condition)
+#endif

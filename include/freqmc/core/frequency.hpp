@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+// freqmc/core/frequency.hpp — frequencies on the torus and spectra over them.
+//
+// Conventions (DESIGN §3): for k ∈ Z^Dim, an integrand has f̂(k) = ∫ f(x) e^{−2πi k·x} dx
+// and a pattern Ŝ(k) = Σ_i w_i e^{−2πi k·x_i}.
+//   FrequencyGrid<Dim>  all integer k with |k_j| ≤ K for every axis j;
+//   FrequencyList<Dim>  any list of real frequency vectors (a Dim × M matrix);
+//   Spectrum<Dim>       complex values on a grid, indexed by k (axis 0 varies fastest).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
+
+#include "freqmc/core/error.hpp"
+
+namespace freqmc {
+
+/// An integer frequency vector k ∈ Z^Dim.
+template <int Dim>
+using Frequency = std::array<std::int64_t, Dim>;
+
+/// ‖k‖∞ = max_j |k_j|.
+template <int Dim>
+std::int64_t max_norm(const Frequency<Dim>& k) noexcept {
+  std::int64_t m = 0;
+  for (auto kj : k) m = std::max(m, kj < 0 ? -kj : kj);
+  return m;
+}
+
+namespace detail {
+
+/// Physical memory of this machine in bytes, or 0 when unknown.
+inline std::size_t physical_memory() noexcept {
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  if (pages > 0 && page > 0) return static_cast<std::size_t>(pages) * static_cast<std::size_t>(page);
+#endif
+  return 0;
+}
+
+/// Refuses an allocation of `count` elements of `element_bytes` that overflows or
+/// exceeds this machine's memory; `what` names it in the message.
+inline void check_allocation(std::size_t count, std::size_t element_bytes, const char* what) {
+  if (count > std::numeric_limits<std::size_t>::max() / element_bytes)
+    fail(what, " of ", count, " elements of ", element_bytes, " bytes overflows the address space");
+  const std::size_t bytes = count * element_bytes, memory = physical_memory();
+  if (memory != 0 && bytes > memory)
+    fail(what, " needs ", bytes, " bytes, more than this machine's ", memory, " bytes of memory");
+}
+
+}  // namespace detail
+
+/// All integer frequencies k with |k_j| ≤ K on every axis: (2K+1)^Dim of them.
+template <int Dim>
+class FrequencyGrid {
+  static_assert(Dim >= 1, "freqmc: a FrequencyGrid needs a positive dimension");
+
+ public:
+  static constexpr int dimension = Dim;
+  /// Bound on K: phases k·x are exact for |k| < 2^52 (core/phase.hpp).
+  static constexpr std::int64_t max_bound = std::int64_t{1} << 52;
+
+  explicit FrequencyGrid(std::int64_t K) : K_(K) {
+    if (K < 0 || K > max_bound)
+      detail::fail("frequency bound K = ", K, " must lie in [0, 2^52]");
+    const std::size_t side = static_cast<std::size_t>(2 * K + 1);
+    std::size_t count = 1;
+    for (int j = 0; j < Dim; ++j) {
+      if (count > std::numeric_limits<std::size_t>::max() / side)
+        detail::fail("a ", Dim, "-dimensional grid with K = ", K, " has (2K+1)^", Dim,
+                     " frequencies, which overflows the address space");
+      count *= side;
+    }
+    size_ = count;
+  }
+
+  std::int64_t bound() const noexcept { return K_; }
+  /// Frequencies per axis, 2K + 1.
+  std::size_t side() const noexcept { return static_cast<std::size_t>(2 * K_ + 1); }
+  std::size_t size() const noexcept { return size_; }
+
+  bool contains(const Frequency<Dim>& k) const noexcept { return max_norm<Dim>(k) <= K_; }
+
+  /// Flat index of k (axis 0 varies fastest).
+  std::size_t index(const Frequency<Dim>& k) const noexcept {
+    std::size_t flat = 0;
+    for (int j = Dim - 1; j >= 0; --j) flat = flat * side() + static_cast<std::size_t>(k[j] + K_);
+    return flat;
+  }
+
+  Frequency<Dim> frequency(std::size_t flat) const noexcept {
+    Frequency<Dim> k{};
+    for (int j = 0; j < Dim; ++j) {
+      k[j] = static_cast<std::int64_t>(flat % side()) - K_;
+      flat /= side();
+    }
+    return k;
+  }
+
+  friend bool operator==(const FrequencyGrid& a, const FrequencyGrid& b) noexcept { return a.K_ == b.K_; }
+  friend bool operator!=(const FrequencyGrid& a, const FrequencyGrid& b) noexcept { return a.K_ != b.K_; }
+
+ private:
+  std::int64_t K_;
+  std::size_t size_ = 0;
+};
+
+/// A list of real frequency vectors, one per column.
+template <int Dim>
+class FrequencyList {
+ public:
+  static constexpr int dimension = Dim;
+  using Matrix = Eigen::Matrix<double, Dim, Eigen::Dynamic>;
+
+  explicit FrequencyList(Matrix frequencies) : frequencies_(std::move(frequencies)) {
+    for (Eigen::Index m = 0; m < frequencies_.cols(); ++m)
+      for (int j = 0; j < Dim; ++j)
+        if (!std::isfinite(frequencies_(j, m)) || std::abs(frequencies_(j, m)) >= 0x1.0p52)
+          detail::fail("frequency ", m, ", component ", j, " is ", frequencies_(j, m),
+                       ": components must be finite with magnitude below 2^52");
+  }
+  /// The integer frequencies ks, as a list.
+  explicit FrequencyList(const std::vector<Frequency<Dim>>& ks) : FrequencyList(to_matrix(ks)) {}
+
+  std::size_t size() const noexcept { return static_cast<std::size_t>(frequencies_.cols()); }
+  const Matrix& frequencies() const noexcept { return frequencies_; }
+  double component(int axis, std::size_t m) const noexcept {
+    return frequencies_(axis, static_cast<Eigen::Index>(m));
+  }
+
+ private:
+  static Matrix to_matrix(const std::vector<Frequency<Dim>>& ks) {
+    Matrix m(Dim, static_cast<Eigen::Index>(ks.size()));
+    for (std::size_t c = 0; c < ks.size(); ++c)
+      for (int j = 0; j < Dim; ++j) m(j, static_cast<Eigen::Index>(c)) = static_cast<double>(ks[c][j]);
+    return m;
+  }
+  Matrix frequencies_;
+};
+
+/// Complex values on a FrequencyGrid, indexed by k.
+template <int Dim>
+class Spectrum {
+ public:
+  static constexpr int dimension = Dim;
+  using value_type = std::complex<double>;
+
+  /// All zeros. Refuses grids larger than this machine's memory.
+  explicit Spectrum(const FrequencyGrid<Dim>& grid) : grid_(grid) {
+    detail::check_allocation(grid.size(), sizeof(value_type), "a spectrum");
+    values_.assign(grid.size(), value_type(0.0, 0.0));
+  }
+
+  const FrequencyGrid<Dim>& grid() const noexcept { return grid_; }
+  std::size_t size() const noexcept { return values_.size(); }
+
+  value_type& operator()(const Frequency<Dim>& k) noexcept { return values_[grid_.index(k)]; }
+  const value_type& operator()(const Frequency<Dim>& k) const noexcept { return values_[grid_.index(k)]; }
+  /// Checked access: throws for k outside the grid.
+  const value_type& at(const Frequency<Dim>& k) const {
+    if (!grid_.contains(k)) detail::fail("frequency with ‖k‖∞ = ", max_norm<Dim>(k), " is outside the grid K = ", grid_.bound());
+    return (*this)(k);
+  }
+
+  value_type* data() noexcept { return values_.data(); }
+  const value_type* data() const noexcept { return values_.data(); }
+  value_type& operator[](std::size_t flat) noexcept { return values_[flat]; }
+  const value_type& operator[](std::size_t flat) const noexcept { return values_[flat]; }
+
+ private:
+  FrequencyGrid<Dim> grid_;
+  std::vector<value_type> values_;
+};
+
+}  // namespace freqmc

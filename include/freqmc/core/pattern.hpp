@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: MIT
+// freqmc/core/pattern.hpp — a sampling pattern is a sum of weighted Diracs,
+//   S(x) = Σ_i w_i δ(x − x_i),   x_i ∈ [0,1)^Dim (the unit torus).
+//
+// SamplingPattern<Dim> owns its points (an Eigen Dim × N matrix stored row by
+// row: each coordinate axis is one contiguous array, structure of arrays) and
+// its weights (1/N each unless given). SamplingPatternView<Dim> reads a caller's
+// buffers in place, in either layout. Both validate on construction: N > 0,
+// finite coordinates in [0, 1), finite weights, matching sizes.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+#include <utility>
+
+#include "freqmc/core/error.hpp"
+
+namespace freqmc {
+
+template <int Dim>
+using Point = Eigen::Matrix<double, Dim, 1>;
+
+/// Dim × N points, each axis contiguous (row-major).
+template <int Dim>
+using PointMatrix = Eigen::Matrix<double, Dim, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Memory order of a caller's point buffer.
+enum class PointLayout {
+  by_axis,   ///< x_0 … x_{N−1} of axis 0, then axis 1, … (structure of arrays)
+  by_point,  ///< all coordinates of point 0, then point 1, … (array of structures)
+};
+
+namespace detail {
+
+inline void check_size(std::size_t n) {
+  if (n == 0) fail("a sampling pattern needs at least one point (N = 0)");
+}
+
+template <class Coordinate>
+void check_points(int dim, std::size_t n, const Coordinate& coordinate) {
+  for (std::size_t i = 0; i < n; ++i)
+    for (int j = 0; j < dim; ++j) {
+      const double x = coordinate(j, i);
+      if (!(x >= 0.0 && x < 1.0))  // false for NaN too
+        fail("point ", i, ", coordinate ", j, " is ", x,
+             ": coordinates must be finite and lie in [0, 1) (the unit torus)");
+    }
+}
+
+template <class Weight>
+void check_weights(std::size_t n, const Weight& weight) {
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(weight(i))) fail("weight ", i, " is ", weight(i), ": weights must be finite");
+}
+
+}  // namespace detail
+
+template <int Dim>
+class SamplingPatternView;
+
+/// An owning weighted-Dirac pattern.
+template <int Dim>
+class SamplingPattern {
+  static_assert(Dim >= 1, "freqmc: a SamplingPattern needs a positive dimension");
+
+ public:
+  static constexpr int dimension = Dim;
+  using Points = PointMatrix<Dim>;
+
+  /// Points with uniform weights 1/N.
+  explicit SamplingPattern(Points points) : points_(std::move(points)), uniform_(true) {
+    detail::check_size(size());
+    weights_ = Eigen::VectorXd::Constant(points_.cols(), 1.0 / static_cast<double>(size()));
+    validate();
+  }
+
+  /// Points with explicit weights w_i (any finite reals: negative weights occur in
+  /// quadrature, weights that do not sum to 1 in unnormalized importance sampling).
+  SamplingPattern(Points points, Eigen::VectorXd weights)
+      : points_(std::move(points)), weights_(std::move(weights)), uniform_(false) {
+    detail::check_size(size());
+    if (weights_.size() != points_.cols())
+      detail::fail("the pattern has ", points_.cols(), " points but ", weights_.size(), " weights");
+    validate();
+  }
+
+  std::size_t size() const noexcept { return static_cast<std::size_t>(points_.cols()); }
+  const Points& points() const noexcept { return points_; }
+  const Eigen::VectorXd& weights() const noexcept { return weights_; }
+  double coordinate(int axis, std::size_t i) const noexcept {
+    return points_(axis, static_cast<Eigen::Index>(i));
+  }
+  double weight(std::size_t i) const noexcept { return weights_[static_cast<Eigen::Index>(i)]; }
+  Point<Dim> point(std::size_t i) const { return points_.col(static_cast<Eigen::Index>(i)); }
+  /// True when built without explicit weights (every weight is 1/N).
+  bool uniform_weights() const noexcept { return uniform_; }
+
+  SamplingPatternView<Dim> view() const noexcept;
+
+ private:
+  void validate() const {
+    detail::check_points(Dim, size(), [&](int j, std::size_t i) { return coordinate(j, i); });
+    detail::check_weights(size(), [&](std::size_t i) { return weight(i); });
+  }
+
+  Points points_;
+  Eigen::VectorXd weights_;
+  bool uniform_;
+};
+
+/// A non-owning pattern over a caller's buffers (no copy). The buffers must
+/// outlive the view. `weights` may be null: uniform weights 1/N.
+template <int Dim>
+class SamplingPatternView {
+  static_assert(Dim >= 1, "freqmc: a SamplingPatternView needs a positive dimension");
+
+ public:
+  static constexpr int dimension = Dim;
+  using Points = Eigen::Map<const PointMatrix<Dim>, Eigen::Unaligned,
+                            Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>;
+
+  SamplingPatternView(const double* points, std::size_t n, PointLayout layout,
+                      const double* weights = nullptr)
+      : points_(points, Dim, static_cast<Eigen::Index>(n),
+                layout == PointLayout::by_axis
+                    ? Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(static_cast<Eigen::Index>(n), 1)
+                    : Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(1, Dim)),
+        weights_(weights),
+        uniform_weight_(n > 0 ? 1.0 / static_cast<double>(n) : 0.0) {
+    if (points == nullptr) detail::fail("the point buffer of a pattern view is null");
+    detail::check_size(n);
+    detail::check_points(Dim, n, [&](int j, std::size_t i) { return coordinate(j, i); });
+    if (weights_ != nullptr) detail::check_weights(n, [&](std::size_t i) { return weight(i); });
+  }
+
+  std::size_t size() const noexcept { return static_cast<std::size_t>(points_.cols()); }
+  const Points& points() const noexcept { return points_; }
+  double coordinate(int axis, std::size_t i) const noexcept {
+    return points_(axis, static_cast<Eigen::Index>(i));
+  }
+  double weight(std::size_t i) const noexcept {
+    return weights_ != nullptr ? weights_[i] : uniform_weight_;
+  }
+  Point<Dim> point(std::size_t i) const { return points_.col(static_cast<Eigen::Index>(i)); }
+  bool uniform_weights() const noexcept { return weights_ == nullptr; }
+
+ private:
+  friend class SamplingPattern<Dim>;
+  struct Trusted {};
+  // For SamplingPattern::view(): the owner has validated already.
+  SamplingPatternView(Trusted, const SamplingPattern<Dim>& owner) noexcept
+      : points_(owner.points().data(), Dim, owner.points().cols(),
+                Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(owner.points().cols(), 1)),
+        weights_(owner.uniform_weights() ? nullptr : owner.weights().data()),
+        uniform_weight_(1.0 / static_cast<double>(owner.size())) {}
+
+  Points points_;
+  const double* weights_;
+  double uniform_weight_;
+};
+
+template <int Dim>
+SamplingPatternView<Dim> SamplingPattern<Dim>::view() const noexcept {
+  return SamplingPatternView<Dim>(typename SamplingPatternView<Dim>::Trusted{}, *this);
+}
+
+}  // namespace freqmc

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+// freqmc/freqmc.hpp — everything but FFTW: patterns, integrands, exact spectra and
+// the error as aliasing at DC. Needs Eigen only.
+#pragma once
+
+#include "freqmc/core/concepts.hpp"
+#include "freqmc/core/error.hpp"
+#include "freqmc/core/frequency.hpp"
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/core/random.hpp"
+#include "freqmc/core/summation.hpp"
+
+#include "freqmc/patterns/importance.hpp"
+#include "freqmc/patterns/jittered.hpp"
+#include "freqmc/patterns/latin_hypercube.hpp"
+#include "freqmc/patterns/poisson.hpp"
+#include "freqmc/patterns/product.hpp"
+#include "freqmc/patterns/quadrature.hpp"
+#include "freqmc/patterns/randomize.hpp"
+#include "freqmc/patterns/regular.hpp"
+
+#include "freqmc/integrands/callable.hpp"
+#include "freqmc/integrands/disk.hpp"
+#include "freqmc/integrands/gaussian.hpp"
+#include "freqmc/integrands/separable.hpp"
+#include "freqmc/integrands/step.hpp"
+#include "freqmc/integrands/trigonometric.hpp"
+
+#include "freqmc/spectrum/direct.hpp"
+
+#include "freqmc/analysis/aliasing.hpp"

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// freqmc/integrands/disk.hpp — the indicator of a disk on the 2-D torus, the 2-D
+// discontinuous hard case (a lit area light, a silhouette):
+//   I = πr²,   f̂(k) = r J_1(2πr|k|)/|k| · e^{−2πi k·c},   |f̂(k)| ~ |k|^{−3/2}.
+// Σ_k |f̂(k)| diverges in 2-D: no finite truncation bound (no tail_bound).
+#pragma once
+
+#include <cmath>
+#include <complex>
+#include <cstdint>
+
+#include "freqmc/core/error.hpp"
+#include "freqmc/core/frequency.hpp"
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/integrands/bessel.hpp"
+#include "freqmc/integrands/detail.hpp"
+
+namespace freqmc {
+namespace integrands {
+
+class Disk {
+ public:
+  static constexpr int dimension = 2;
+
+  /// Center c ∈ [0,1)², radius r ∈ (0, 1/2) (so that the disk does not overlap itself).
+  Disk(const Point<2>& center, double radius) : center_(center), radius_(radius) {
+    for (int j = 0; j < 2; ++j)
+      if (!(center[j] >= 0.0 && center[j] < 1.0))
+        detail::fail("disk center component ", j, " is ", center[j], ": it must lie in [0, 1)");
+    if (!(radius > 0.0 && radius < 0.5)) detail::fail("disk radius ", radius, " must lie in (0, 1/2)");
+  }
+
+  double operator()(const Point<2>& x) const noexcept {
+    const double dx = detail::torus_offset(x[0], center_[0]), dy = detail::torus_offset(x[1], center_[1]);
+    return dx * dx + dy * dy < radius_ * radius_ ? 1.0 : 0.0;
+  }
+  double integral() const noexcept { return detail::pi * radius_ * radius_; }
+  std::complex<double> coefficient(const Frequency<2>& k) const {
+    if (k[0] == 0 && k[1] == 0) return integral();
+    const double norm = std::hypot(static_cast<double>(k[0]), static_cast<double>(k[1]));
+    return radius_ * detail::bessel_j1(2.0 * detail::pi * radius_ * norm) / norm *
+           detail::fourier_phasor<2>(k, center_);
+  }
+  const Point<2>& center() const noexcept { return center_; }
+  double radius() const noexcept { return radius_; }
+
+ private:
+  Point<2> center_;
+  double radius_;
+};
+
+}  // namespace integrands
+}  // namespace freqmc

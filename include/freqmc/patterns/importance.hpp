@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+// freqmc/patterns/importance.hpp — importance sampling from a 1-D density by inverse CDF.
+//
+// Points x_i = F⁻¹(u_i) for the points u_i of a base pattern (uniform random by
+// default; jittered gives stratified importance sampling), weighted in one of the two
+// forms of Durand 2011 §2:
+//   unnormalized     w_i = 1 / (N p(x_i)):  E Σ w_i f(x_i) = I, but Ŝ(0) = Σ_i w_i ≠ 1
+//                    in each instance, so the error gains the term (Ŝ(0) − 1)·f̂(0);
+//   self-normalized  w_i = p(x_i)⁻¹ / Σ_j p(x_j)⁻¹:  Ŝ(0) = 1, biased for finite N.
+//
+// A Density has `double pdf(double x) const` (positive on the support it samples)
+// and `double quantile(double u) const` (F⁻¹, mapping [0, 1) into [0, 1)).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/core/summation.hpp"
+#include "freqmc/patterns/detail.hpp"
+#include "freqmc/patterns/poisson.hpp"
+
+namespace freqmc {
+namespace patterns {
+
+/// p(x) = 1 + a(2x − 1) on [0, 1), |a| < 1: a ramp whose mean is 1.
+class LinearDensity {
+ public:
+  explicit LinearDensity(double a) : a_(a) {
+    if (!(std::abs(a) < 1.0)) detail::fail("the linear density's slope a = ", a, " must satisfy |a| < 1");
+  }
+  double pdf(double x) const noexcept { return 1.0 + a_ * (2.0 * x - 1.0); }
+  /// Root of F(x) = (1 − a)x + a x² = u in the form that does not cancel.
+  double quantile(double u) const noexcept {
+    const double b = 1.0 - a_;
+    const double x = 2.0 * u / (b + std::sqrt(b * b + 4.0 * a_ * u));
+    return std::min(x, detail::kBelowOne);
+  }
+  double slope() const noexcept { return a_; }
+
+ private:
+  double a_;
+};
+
+/// A density constant on each of m equal bins, proportional to the given values
+/// (non-negative, not all zero). Its quantile is exact: bin by cumulative sum, then
+/// linear inside the bin. Bins of value zero are never sampled.
+class PiecewiseConstantDensity {
+ public:
+  explicit PiecewiseConstantDensity(std::vector<double> values) : values_(std::move(values)) {
+    if (values_.empty()) detail::fail("a piecewise-constant density needs at least one bin");
+    cumulative_.assign(values_.size() + 1, 0.0);
+    CompensatedSum total;
+    for (std::size_t b = 0; b < values_.size(); ++b) {
+      if (!(values_[b] >= 0.0 && std::isfinite(values_[b])))
+        detail::fail("density bin ", b, " has value ", values_[b], ": values must be finite and non-negative");
+      total.add(values_[b]);
+      cumulative_[b + 1] = total.value();
+    }
+    if (!(total.value() > 0.0)) detail::fail("a piecewise-constant density needs a positive total");
+    scale_ = static_cast<double>(values_.size()) / total.value();
+  }
+  double pdf(double x) const noexcept {
+    const auto b = std::min(values_.size() - 1, static_cast<std::size_t>(x * static_cast<double>(values_.size())));
+    return values_[b] * scale_;
+  }
+  double quantile(double u) const noexcept {
+    const double target = u * cumulative_.back();
+    auto it = std::upper_bound(cumulative_.begin() + 1, cumulative_.end(), target);
+    std::size_t b = static_cast<std::size_t>(it - cumulative_.begin()) - 1;
+    b = std::min(b, values_.size() - 1);
+    while (values_[b] == 0.0 && b > 0) --b;  // target fell on the edge of an empty bin
+    const double m = static_cast<double>(values_.size());
+    const double inside = std::clamp((target - cumulative_[b]) / values_[b], 0.0, 1.0);
+    const double x = (static_cast<double>(b) + inside) / m;
+    // Stay inside bin b (and below 1) whatever the rounding.
+    return std::clamp(x, static_cast<double>(b) / m, std::nextafter((static_cast<double>(b) + 1.0) / m, 0.0));
+  }
+
+ private:
+  std::vector<double> values_;
+  std::vector<double> cumulative_;
+  double scale_ = 1.0;
+};
+
+enum class ImportanceWeights {
+  unnormalized,     ///< w_i = 1/(N p(x_i)); Ŝ(0) ≠ 1
+  self_normalized,  ///< w_i = p(x_i)⁻¹ / Σ_j p(x_j)⁻¹; Ŝ(0) = 1
+};
+
+/// Importance sampling of `density` through the points of `base` (a 1-D generator).
+template <class Density, class Base = Poisson<1>>
+struct Importance {
+  static constexpr int dimension = 1;
+  static_assert(Base::dimension == 1, "freqmc: importance sampling draws from a 1-D base pattern");
+
+  Density density;
+  ImportanceWeights form = ImportanceWeights::unnormalized;
+  Base base{};
+
+  SamplingPattern<1> operator()(std::size_t N, std::uint64_t realization = 0) const {
+    const SamplingPattern<1> u = base(N, realization);
+    const std::size_t n = u.size();
+    PointMatrix<1> points(1, static_cast<Eigen::Index>(n));
+    Eigen::VectorXd weights(static_cast<Eigen::Index>(n));
+    CompensatedSum inverse_total;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = density.quantile(u.coordinate(0, i));
+      const double p = density.pdf(x);
+      if (!(p > 0.0)) detail::fail("the density is ", p, " at the sampled point x = ", x, ": pdf must be positive where it samples");
+      points(0, static_cast<Eigen::Index>(i)) = x;
+      weights[static_cast<Eigen::Index>(i)] = 1.0 / p;
+      inverse_total.add(1.0 / p);
+    }
+    const double divisor =
+        form == ImportanceWeights::unnormalized ? static_cast<double>(n) : inverse_total.value();
+    weights /= divisor;
+    return SamplingPattern<1>(std::move(points), std::move(weights));
+  }
+};
+
+}  // namespace patterns
+}  // namespace freqmc

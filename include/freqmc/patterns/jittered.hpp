@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+// freqmc/patterns/jittered.hpp — jittered (stratified) sampling: one uniform point
+// in each of the n^Dim cells of the regular grid. Closed forms (DESIGN §3):
+// 1-D, N strata: E|Ŝ(k)|² = (1 − sinc²(πk/N))/N; n×n: (1 − sinc²(πk_x/n) sinc²(πk_y/n))/N.
+// Plain jitter is not stationary (only shifts by multiples of 1/n leave it invariant).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/core/random.hpp"
+#include "freqmc/patterns/detail.hpp"
+
+namespace freqmc {
+namespace patterns {
+
+/// N = n^Dim points; point i lies in cell (i_0, …, i_{Dim−1}), axis 0 fastest, its
+/// offset in the cell being value i of stream (seed, realization, j).
+template <int Dim>
+struct Jittered {
+  static constexpr int dimension = Dim;
+  std::uint64_t seed = 0;
+
+  SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
+    const std::size_t n = detail::exact_root(N, Dim, "jittered sampling");
+    PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
+    for (int j = 0; j < Dim; ++j) {
+      const RandomStream stream(seed, realization, static_cast<std::uint32_t>(j));
+      std::size_t period = 1;
+      for (int a = 0; a < j; ++a) period *= n;
+      for (std::size_t i = 0; i < N; ++i)
+        points(j, static_cast<Eigen::Index>(i)) = detail::stratum_point(
+            static_cast<double>((i / period) % n), stream.uniform(i), static_cast<double>(n));
+    }
+    return SamplingPattern<Dim>(std::move(points));
+  }
+};
+
+}  // namespace patterns
+}  // namespace freqmc

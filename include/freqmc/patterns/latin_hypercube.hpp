@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+// freqmc/patterns/latin_hypercube.hpp — Latin hypercube sampling (McKay, Beckman &
+// Conover 1979): on every axis, each of the N strata [m/N, (m+1)/N) holds exactly one
+// point; the strata are matched across axes by independent random permutations.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/core/random.hpp"
+#include "freqmc/patterns/detail.hpp"
+
+namespace freqmc {
+namespace patterns {
+
+/// Axis j: a Fisher–Yates permutation drawn from stream (seed, realization, Dim + j)
+/// and in-stratum offsets from stream (seed, realization, j).
+template <int Dim>
+struct LatinHypercube {
+  static constexpr int dimension = Dim;
+  std::uint64_t seed = 0;
+
+  SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
+    detail::check_size(N);
+    PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
+    std::vector<std::size_t> stratum(N);
+    for (int j = 0; j < Dim; ++j) {
+      std::iota(stratum.begin(), stratum.end(), std::size_t{0});
+      RandomSequence shuffle(RandomStream(seed, realization, static_cast<std::uint32_t>(Dim + j)));
+      for (std::size_t i = N; i > 1; --i) std::swap(stratum[i - 1], stratum[shuffle.below(i)]);
+      const RandomStream jitter(seed, realization, static_cast<std::uint32_t>(j));
+      for (std::size_t i = 0; i < N; ++i)
+        points(j, static_cast<Eigen::Index>(i)) = detail::stratum_point(
+            static_cast<double>(stratum[i]), jitter.uniform(i), static_cast<double>(N));
+    }
+    return SamplingPattern<Dim>(std::move(points));
+  }
+};
+
+}  // namespace patterns
+}  // namespace freqmc

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// freqmc/patterns/product.hpp — the tensor product of two patterns: all pairs
+// (x_a, y_b) with weights w_a·v_b, so Ŝ(k, l) = Ŝ_1(k)·Ŝ_2(l). Tensor-product
+// quadrature (Simpson × Simpson, Gauss × Gauss) in two or more dimensions.
+#pragma once
+
+#include <cstddef>
+
+#include "freqmc/core/pattern.hpp"
+
+namespace freqmc {
+namespace patterns {
+
+template <int D1, int D2>
+SamplingPattern<D1 + D2> product(const SamplingPattern<D1>& first, const SamplingPattern<D2>& second) {
+  const std::size_t n1 = first.size(), n2 = second.size();
+  if (n2 != 0 && n1 > static_cast<std::size_t>(Eigen::NumTraits<Eigen::Index>::highest()) / n2)
+    detail::fail("a product of patterns of ", n1, " and ", n2, " points is too large");
+  PointMatrix<D1 + D2> points(D1 + D2, static_cast<Eigen::Index>(n1 * n2));
+  Eigen::VectorXd weights(static_cast<Eigen::Index>(n1 * n2));
+  for (std::size_t b = 0; b < n2; ++b)
+    for (std::size_t a = 0; a < n1; ++a) {
+      const auto i = static_cast<Eigen::Index>(a + n1 * b);
+      for (int j = 0; j < D1; ++j) points(j, i) = first.coordinate(j, a);
+      for (int j = 0; j < D2; ++j) points(D1 + j, i) = second.coordinate(j, b);
+      weights[i] = first.weight(a) * second.weight(b);
+    }
+  return SamplingPattern<D1 + D2>(std::move(points), std::move(weights));
+}
+
+}  // namespace patterns
+}  // namespace freqmc

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+// freqmc/patterns/regular.hpp — the regular grid: n points per axis at (i + offset)/n,
+// weights 1/N. Offset 0 is the trapezoid rule on the torus, offset 1/2 the midpoint
+// rule. Its spectrum is a Dirac comb: Ŝ(k) = e^{−2πi offset·Σk_j/n} when n divides
+// every k_j, else 0; so it integrates exactly every integrand whose frequencies
+// lie below n on each axis (the revised sampling theorem, Durand 2011 §2.3).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/patterns/detail.hpp"
+
+namespace freqmc {
+namespace patterns {
+
+/// n^Dim points on the regular grid, coordinates (i + offset)/n, offset ∈ [0, 1).
+template <int Dim>
+SamplingPattern<Dim> regular(std::size_t n, double offset = 0.0) {
+  if (n == 0) detail::fail("a regular grid needs n > 0 points per axis");
+  if (!(offset >= 0.0 && offset < 1.0)) detail::fail("regular grid offset ", offset, " must lie in [0, 1)");
+  std::size_t count = 1;
+  for (int j = 0; j < Dim; ++j) count *= n;
+  PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(count));
+  for (std::size_t i = 0; i < count; ++i) {
+    std::size_t rest = i;
+    for (int j = 0; j < Dim; ++j) {
+      points(j, static_cast<Eigen::Index>(i)) =
+          detail::stratum_point(static_cast<double>(rest % n), offset, static_cast<double>(n));
+      rest /= n;
+    }
+  }
+  return SamplingPattern<Dim>(std::move(points));
+}
+
+/// The regular grid as a generator: (N, realization) → regular<Dim>(N^{1/Dim}, offset).
+/// Deterministic: every realization is the same grid (shift it with CranleyPatterson).
+template <int Dim>
+struct Regular {
+  static constexpr int dimension = Dim;
+  double offset = 0.0;
+
+  SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t /*realization*/ = 0) const {
+    return regular<Dim>(detail::exact_root(N, Dim, "a regular grid"), offset);
+  }
+};
+
+}  // namespace patterns
+}  // namespace freqmc

@@ -1,0 +1,346 @@
+// SPDX-License-Identifier: MIT
+// freqmc/spectrum/direct.hpp — the exact spectrum of a sum of weighted Diracs,
+//   Ŝ(k) = Σ_i w_i e^{−2πi k·x_i},
+// on a FrequencyGrid (all k with ‖k‖∞ ≤ K) and at any list of real frequencies.
+//
+// The grid case is a sequence of matrix products. With c_j = cos(2π k_j x_j) and
+// s_j = sin(2π k_j x_j) for k_j ≥ 0, expanding Π_j (c_j − i σ_j s_j) gives, for
+// every sign pattern σ, Ŝ(σ⊙k) = Σ_{T⊆axes} (−i)^{|T|} (Π_{j∈T} σ_j) P_T(k) with
+// the 2^Dim real sums P_T(k) = Σ_i w_i Π_{j∉T} c_j Π_{j∈T} s_j. For Dim = 2 these
+// are one real product [C_x; S_x]·diag(w)·[C_y; S_y]ᵀ of (2K+2) × N by N × (2K+2):
+// 4(K+1)² multiply-adds per point for (2K+1)² frequencies, the least any product
+// form can do (Ŝ(−k) = conj Ŝ(k) halves the information). Higher axes loop over
+// their rows (scaling the weights); in 1-D the frequency is split, k = k₀ + M k₁
+// with M ≈ √K, turning a run of frequencies into the same 2-factor product.
+//
+// Accuracy (DESIGN §4): the tables come from exact phase reduction (core/phase.hpp)
+// every kAnchorInterval rows and a rotation recurrence in between (drift below
+// 16 steps × 3u); each matrix product runs over kChunk = 256 points, and chunks
+// are added by compensated summation, so the error does not grow with N:
+//   |Ŝ_computed(k) − Ŝ(k)| ≲ (2^{Dim/2}·256 + 50)·u · Σ_i |w_i|,  u = 2^-53,
+// about 4·10^-14 Σ|w_i| in 2-D in the worst case and ~10^-16 in practice. The
+// points are cut into a fixed number of segments (a function of the sizes only),
+// each summed alone and then merged in order, so results are bit-identical with
+// and without OpenMP and for any thread count.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "freqmc/core/concepts.hpp"
+#include "freqmc/core/error.hpp"
+#include "freqmc/core/frequency.hpp"
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/core/phase.hpp"
+#include "freqmc/core/summation.hpp"
+
+namespace freqmc {
+namespace detail {
+
+inline constexpr std::size_t kChunk = 256;          // points per matrix product
+inline constexpr std::int64_t kAnchorInterval = 16;  // table rows between exact anchors
+inline constexpr std::size_t kMaxSegments = 16;      // fixed reduction tree, see above
+inline constexpr std::size_t kAccumulatorBudget = std::size_t{256} << 20;  // bytes
+
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Rows [0, count) of `table` get cos(2π·step·k·x_i), rows [count, 2·count) get
+/// sin(2π·step·k·x_i), for k = 0 … count−1 and i < b; each row is `stride` long.
+/// `rc`, `rs` are scratch of b doubles.
+inline void trig_table(const double* x, std::size_t b, std::int64_t step, std::int64_t count,
+                       double* table, std::size_t stride, double* rc, double* rs) noexcept {
+  double* const cos_rows = table;
+  double* const sin_rows = table + static_cast<std::size_t>(count) * stride;
+  const double one_step = static_cast<double>(step);
+  for (std::size_t i = 0; i < b; ++i) sincos_turn(phase(one_step, x[i]), rs[i], rc[i]);
+  for (std::int64_t k = 0; k < count; ++k) {
+    double* const ck = cos_rows + static_cast<std::size_t>(k) * stride;
+    double* const sk = sin_rows + static_cast<std::size_t>(k) * stride;
+    if (k % kAnchorInterval == 0) {
+      const double kk = static_cast<double>(step * k);  // exact: |step·k| < 2^53
+      for (std::size_t i = 0; i < b; ++i) sincos_turn(phase(kk, x[i]), sk[i], ck[i]);
+    } else {
+      const double* const cp = ck - stride;
+      const double* const sp = sk - stride;
+      for (std::size_t i = 0; i < b; ++i) {
+        ck[i] = cp[i] * rc[i] - sp[i] * rs[i];
+        sk[i] = sp[i] * rc[i] + cp[i] * rs[i];
+      }
+    }
+  }
+}
+
+/// Element-wise compensated accumulator of equal-length arrays.
+class CompensatedArray {
+ public:
+  explicit CompensatedArray(std::size_t n = 0) : sum_(n, 0.0), correction_(n, 0.0) {}
+  std::size_t size() const noexcept { return sum_.size(); }
+
+  void add(const double* x) noexcept {
+    double* const s = sum_.data();
+    double* const c = correction_.data();
+    const std::size_t n = sum_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = s[i] + x[i];
+      c[i] += std::abs(s[i]) >= std::abs(x[i]) ? (s[i] - t) + x[i] : (x[i] - t) + s[i];
+      s[i] = t;
+    }
+  }
+  void merge(const CompensatedArray& other) noexcept {
+    add(other.sum_.data());
+    add(other.correction_.data());
+  }
+  double value(std::size_t i) const noexcept { return sum_[i] + correction_[i]; }
+
+ private:
+  std::vector<double> sum_, correction_;
+};
+
+/// How the grid product is factored: factor f covers frequencies step_f·κ,
+/// κ ∈ [0, count_f), of axis axis_f. Factor 0 gives the product's rows, factor 1
+/// its columns, factors ≥ 2 loop outside.
+template <int Dim>
+struct GridFactors {
+  static constexpr int kFactors = Dim == 1 ? 2 : Dim;
+  std::array<int, kFactors> axis{};
+  std::array<std::int64_t, kFactors> step{}, count{};
+
+  explicit GridFactors(std::int64_t K) {
+    if constexpr (Dim == 1) {
+      // k = κ₀ + M κ₁ with κ₀ < M, κ₁ < L, M·L ≥ K + 1.
+      const std::int64_t M = std::max<std::int64_t>(
+          1, static_cast<std::int64_t>(std::ceil(std::sqrt(static_cast<double>(K + 1)))));
+      const std::int64_t L = (K + 1 + M - 1) / M;
+      axis = {0, 0};
+      step = {1, M};
+      count = {M, L};
+    } else {
+      for (int f = 0; f < Dim; ++f) {
+        axis[f] = f;
+        step[f] = 1;
+        count[f] = K + 1;
+      }
+    }
+  }
+  std::size_t rows() const noexcept { return static_cast<std::size_t>(2 * count[0]); }
+  std::size_t cols() const noexcept { return static_cast<std::size_t>(2 * count[1]); }
+  std::size_t block() const noexcept { return rows() * cols(); }
+  std::size_t outer() const noexcept {
+    std::size_t n = 1;
+    for (int f = 2; f < kFactors; ++f) n *= static_cast<std::size_t>(2 * count[f]);
+    return n;
+  }
+  std::size_t total() const noexcept { return block() * outer(); }
+};
+
+/// Sums P (all 2^F real products, laid out block by block) over the chunks
+/// [first, last) of the pattern into `acc`.
+template <int Dim, class View>
+void accumulate_grid_products(const View& pattern, const GridFactors<Dim>& g, std::size_t first,
+                              std::size_t last, CompensatedArray& acc) {
+  constexpr int F = GridFactors<Dim>::kFactors;
+  const std::size_t n = pattern.size(), B = kChunk;
+  std::vector<double> x(static_cast<std::size_t>(Dim) * B), w(B), scale(B), rc(B), rs(B);
+  std::array<std::vector<double>, F> table;
+  for (int f = 0; f < F; ++f) table[f].resize(static_cast<std::size_t>(2 * g.count[f]) * B);
+  RowMajorMatrix weighted(static_cast<Eigen::Index>(g.rows()), static_cast<Eigen::Index>(B));
+  std::vector<double> products(g.total());
+
+  const auto rows = static_cast<Eigen::Index>(g.rows()), cols = static_cast<Eigen::Index>(g.cols());
+  for (std::size_t chunk = first; chunk < last; ++chunk) {
+    const std::size_t begin = chunk * B, b = std::min(B, n - begin);
+    // Gather the chunk; padding points carry zero weight.
+    for (int j = 0; j < Dim; ++j)
+      for (std::size_t i = 0; i < B; ++i) x[j * B + i] = i < b ? pattern.coordinate(j, begin + i) : 0.0;
+    for (std::size_t i = 0; i < B; ++i) w[i] = i < b ? pattern.weight(begin + i) : 0.0;
+    for (int f = 0; f < F; ++f)
+      trig_table(&x[static_cast<std::size_t>(g.axis[f]) * B], B, g.step[f], g.count[f], table[f].data(), B,
+                 rc.data(), rs.data());
+
+    const Eigen::Map<const RowMajorMatrix> row_table(table[0].data(), rows, static_cast<Eigen::Index>(B));
+    const Eigen::Map<const RowMajorMatrix> col_table(table[1].data(), cols, static_cast<Eigen::Index>(B));
+    for (std::size_t o = 0; o < g.outer(); ++o) {
+      // Weights times the rows of the outer factors selected by o.
+      std::copy(w.begin(), w.end(), scale.begin());
+      std::size_t rest = o;
+      for (int f = 2; f < F; ++f) {
+        const std::size_t r = rest % static_cast<std::size_t>(2 * g.count[f]);
+        rest /= static_cast<std::size_t>(2 * g.count[f]);
+        const double* const t = table[f].data() + r * B;
+        for (std::size_t i = 0; i < B; ++i) scale[i] *= t[i];
+      }
+      const Eigen::Map<const Eigen::RowVectorXd> s(scale.data(), static_cast<Eigen::Index>(B));
+      weighted = row_table.array().rowwise() * s.array();
+      Eigen::Map<Eigen::MatrixXd> out(products.data() + o * g.block(), rows, cols);
+      out.noalias() = weighted * col_table.transpose();
+    }
+    acc.add(products.data());
+  }
+}
+
+/// All real products P for the whole pattern, summed in a fixed order.
+template <int Dim, class View>
+CompensatedArray grid_products(const View& pattern, const GridFactors<Dim>& g) {
+  const std::size_t chunks = (pattern.size() + kChunk - 1) / kChunk;
+  const std::size_t bytes = 2 * sizeof(double) * g.total();
+  const std::size_t segments =
+      std::max<std::size_t>(1, std::min({kMaxSegments, chunks, kAccumulatorBudget / bytes}));
+  check_allocation(g.total(), 2 * sizeof(double) * (segments + 1), "the direct evaluator's accumulators");
+
+  std::vector<CompensatedArray> partial(segments);
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic, 1)
+#endif
+  for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(segments); ++s) {
+    const auto seg = static_cast<std::size_t>(s);
+    partial[seg] = CompensatedArray(g.total());
+    accumulate_grid_products<Dim>(pattern, g, seg * chunks / segments, (seg + 1) * chunks / segments,
+                                  partial[seg]);
+  }
+  for (std::size_t s = 1; s < segments; ++s) partial[0].merge(partial[s]);
+  return std::move(partial[0]);
+}
+
+/// Ŝ on the grid from the real products (see the header comment).
+template <int Dim>
+void assemble_grid_spectrum(const CompensatedArray& P, const GridFactors<Dim>& g, Spectrum<Dim>& out) {
+  const std::int64_t K = out.grid().bound();
+  const std::size_t rows = g.rows(), block = g.block();
+  if constexpr (Dim == 1) {
+    const std::int64_t M = g.count[0];
+    const std::size_t n0 = static_cast<std::size_t>(g.count[0]), n1 = static_cast<std::size_t>(g.count[1]);
+    for (std::int64_t k = 0; k <= K; ++k) {
+      const std::size_t a = static_cast<std::size_t>(k % M), b = static_cast<std::size_t>(k / M);
+      const auto at = [&](std::size_t r, std::size_t c) { return P.value(r + rows * c); };
+      const double re = at(a, b) - at(a + n0, b + n1);
+      const double im = -(at(a + n0, b) + at(a, b + n1));
+      out[static_cast<std::size_t>(K + k)] = {re, im};
+      out[static_cast<std::size_t>(K - k)] = {re, -im};
+    }
+  } else {
+    for (std::size_t flat = 0; flat < out.size(); ++flat) {
+      const Frequency<Dim> k = out.grid().frequency(flat);
+      double re = 0.0, im = 0.0;
+      for (unsigned T = 0; T < (1u << Dim); ++T) {
+        // Index of P_T(|k|) and the factor (−i)^{|T|} Π_{j∈T} σ_j.
+        std::size_t r[Dim];
+        double cr = 1.0, ci = 0.0;
+        for (int j = 0; j < Dim; ++j) {
+          const std::size_t kappa = static_cast<std::size_t>(k[j] < 0 ? -k[j] : k[j]);
+          const bool sine = (T >> j) & 1u;
+          r[j] = kappa + (sine ? static_cast<std::size_t>(g.count[j]) : 0);
+          if (sine) {
+            const double sigma = k[j] < 0 ? -1.0 : 1.0;  // (cr + i ci)(−i σ)
+            const double nr = sigma * ci, ni = -sigma * cr;
+            cr = nr;
+            ci = ni;
+          }
+        }
+        std::size_t o = 0;
+        for (int j = Dim - 1; j >= 2; --j) o = o * static_cast<std::size_t>(2 * g.count[j]) + r[j];
+        const double p = P.value(r[0] + rows * r[1] + block * o);
+        re += cr * p;
+        im += ci * p;
+      }
+      out[flat] = {re, im};
+    }
+  }
+}
+
+/// The pattern as contiguous arrays: Dim axes of N coordinates, then N weights.
+template <int Dim, class View>
+std::vector<double> gather_by_axis(const View& pattern) {
+  const std::size_t n = pattern.size();
+  std::vector<double> data(static_cast<std::size_t>(Dim + 1) * n);
+  for (int j = 0; j < Dim; ++j)
+    for (std::size_t i = 0; i < n; ++i) data[static_cast<std::size_t>(j) * n + i] = pattern.coordinate(j, i);
+  for (std::size_t i = 0; i < n; ++i) data[static_cast<std::size_t>(Dim) * n + i] = pattern.weight(i);
+  return data;
+}
+
+/// Ŝ(ω) = Σ_i w_i e^{−2πi ω·x_i} at one real frequency ω, from gathered arrays.
+template <int Dim>
+std::complex<double> spectrum_at(const double* omega, const double* data, std::size_t n) {
+  constexpr std::size_t kLanes = 8;
+  const double* const weights = data + static_cast<std::size_t>(Dim) * n;
+  CompensatedSum re, im;
+  double t[kChunk], s[kChunk], c[kChunk];
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t b = std::min(kChunk, n - begin);
+    for (std::size_t i = 0; i < b; ++i) {
+      double fraction = 0.0, residual = 0.0;
+      for (int j = 0; j < Dim; ++j) {
+        const double xj = data[static_cast<std::size_t>(j) * n + begin + i];
+        const double p = omega[j] * xj;
+        residual += std::fma(omega[j], xj, -p);
+        fraction += p - std::floor(p);
+      }
+      t[i] = fraction + residual;
+    }
+    for (std::size_t i = 0; i < b; ++i) sincos_turn(t[i], s[i], c[i]);
+    // Fixed lanes: the same order whatever the compiler vectorizes.
+    double lane_re[kLanes] = {}, lane_im[kLanes] = {};
+    std::size_t i = 0;
+    for (; i + kLanes <= b; i += kLanes)
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        lane_re[l] += weights[begin + i + l] * c[i + l];
+        lane_im[l] -= weights[begin + i + l] * s[i + l];
+      }
+    for (; i < b; ++i) {
+      lane_re[0] += weights[begin + i] * c[i];
+      lane_im[0] -= weights[begin + i] * s[i];
+    }
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      re.add(lane_re[l]);
+      im.add(lane_im[l]);
+    }
+  }
+  return {re.value(), im.value()};
+}
+
+}  // namespace detail
+
+/// The exact spectrum Ŝ(k) = Σ_i w_i e^{−2πi k·x_i} of `pattern` on every k of `grid`.
+template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
+Spectrum<Dim> direct_spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid) {
+  detail::require_pattern<Pattern>();
+  const auto view = detail::as_view(pattern);
+  Spectrum<Dim> out(grid);
+  const detail::GridFactors<Dim> factors(grid.bound());
+  const detail::CompensatedArray P = detail::grid_products<Dim>(view, factors);
+  detail::assemble_grid_spectrum<Dim>(P, factors, out);
+  return out;
+}
+
+/// The exact spectrum at each real frequency vector of `frequencies`.
+template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
+Eigen::VectorXcd direct_spectrum(const Pattern& pattern, const FrequencyList<Dim>& frequencies) {
+  detail::require_pattern<Pattern>();
+  const auto view = detail::as_view(pattern);
+  const std::vector<double> data = detail::gather_by_axis<Dim>(view);
+  Eigen::VectorXcd out(static_cast<Eigen::Index>(frequencies.size()));
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+  for (std::ptrdiff_t m = 0; m < static_cast<std::ptrdiff_t>(frequencies.size()); ++m) {
+    double omega[Dim];
+    for (int j = 0; j < Dim; ++j) omega[j] = frequencies.component(j, static_cast<std::size_t>(m));
+    out[m] = detail::spectrum_at<Dim>(omega, data.data(), view.size());
+  }
+  return out;
+}
+
+/// Ŝ(k) at one integer frequency.
+template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
+std::complex<double> direct_spectrum(const Pattern& pattern, const Frequency<Dim>& k) {
+  return direct_spectrum(pattern, FrequencyList<Dim>(std::vector<Frequency<Dim>>{k}))[0];
+}
+
+}  // namespace freqmc

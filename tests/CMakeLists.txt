@@ -1,0 +1,48 @@
+# SPDX-License-Identifier: MIT
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+set(FREQMC_TESTS
+  test_core
+  test_patterns
+  test_integrands
+  test_spectrum_direct
+  test_aliasing)
+foreach(name IN LISTS FREQMC_TESTS)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE freqmc::freqmc freqmc_project_options Catch2::Catch2WithMain)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Misuse must not compile, and must say what to add: build each file of
+# compile_fail/ and expect its message (the first line of the file, after "// expect: ").
+file(GLOB FREQMC_COMPILE_FAIL CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp")
+foreach(source IN LISTS FREQMC_COMPILE_FAIL)
+  get_filename_component(name "${source}" NAME_WE)
+  file(STRINGS "${source}" expect LIMIT_COUNT 1 REGEX "^// expect: ")
+  string(REGEX REPLACE "^// expect: " "" expect "${expect}")
+  add_executable(compile_fail_${name} EXCLUDE_FROM_ALL "${source}")
+  target_link_libraries(compile_fail_${name} PRIVATE freqmc::freqmc)
+  add_test(NAME "compile fails: ${name}"
+    COMMAND ${CMAKE_COMMAND} --build "${CMAKE_BINARY_DIR}" --target compile_fail_${name})
+  set_tests_properties("compile fails: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
+endforeach()
+# The same harness compiles a correct use (so a failure above is the intended one).
+add_executable(compile_ok EXCLUDE_FROM_ALL compile_ok.cpp)
+target_link_libraries(compile_ok PRIVATE freqmc::freqmc)
+add_test(NAME "compiles: correct use" COMMAND ${CMAKE_COMMAND} --build "${CMAKE_BINARY_DIR}" --target compile_ok)
+
+# Consumers: a tiny project using freqmc through find_package after install, and
+# one through add_subdirectory.
+set(consumer_build "${CMAKE_CURRENT_BINARY_DIR}/consumer")
+add_test(NAME "consumer: find_package after install"
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${consumer_build}/find_package -DMODE=find_package
+    -DCXX=${CMAKE_CXX_COMPILER}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake")
+add_test(NAME "consumer: add_subdirectory"
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${consumer_build}/add_subdirectory -DMODE=add_subdirectory
+    -DCXX=${CMAKE_CXX_COMPILER}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake")
+set_tests_properties("consumer: find_package after install" "consumer: add_subdirectory" PROPERTIES TIMEOUT 600)
