@@ -25,12 +25,14 @@ foreach(source IN LISTS FREQMC_COMPILE_FAIL)
   target_link_libraries(compile_fail_${name} PRIVATE freqmc::freqmc)
   add_test(NAME "compile fails: ${name}"
     COMMAND ${CMAKE_COMMAND} --build "${CMAKE_BINARY_DIR}" --target compile_fail_${name})
-  set_tests_properties("compile fails: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
+  set_tests_properties("compile fails: ${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${expect}"
+    RESOURCE_LOCK build_tree)
 endforeach()
 # The same harness compiles a correct use (so a failure above is the intended one).
 add_executable(compile_ok EXCLUDE_FROM_ALL compile_ok.cpp)
 target_link_libraries(compile_ok PRIVATE freqmc::freqmc)
 add_test(NAME "compiles: correct use" COMMAND ${CMAKE_COMMAND} --build "${CMAKE_BINARY_DIR}" --target compile_ok)
+set_tests_properties("compiles: correct use" PROPERTIES RESOURCE_LOCK build_tree)
 
 # Consumers: a tiny project using freqmc through find_package after install, and
 # one through add_subdirectory.

@@ -80,25 +80,28 @@ struct AliasingError {
   }
 };
 
-/// The error as aliasing at DC, from the pattern's exact spectrum `pattern_spectrum`
-/// (computed on the grid the analysis uses) and the integrand's coefficients.
-template <class Pattern, class F, int Dim = F::dimension>
-AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& pattern_spectrum, const F& f) {
+/// The error as aliasing at DC from both spectra on one grid: the pattern's Ŝ and the
+/// integrand's f̂ (reuse f̂ across patterns, Ŝ across integrands). `integrand_tail`,
+/// when given, is a rigorous bound on Σ_{‖k‖∞>K} |f̂(k)| for the grid's K.
+template <class Pattern, int Dim>
+AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& pattern_spectrum,
+                             const Spectrum<Dim>& integrand_spectrum, std::optional<double> integrand_tail = {}) {
   detail::require_pattern<Pattern>();
-  detail::require_coefficients<F>();
-  static_assert(Dim == std::decay_t<Pattern>::dimension,
-                "freqmc: the integrand and the pattern have different dimensions");
+  static_assert(Dim == std::decay_t<Pattern>::dimension, "freqmc: the spectra and the pattern have different dimensions");
   const FrequencyGrid<Dim>& grid = pattern_spectrum.grid();
+  if (integrand_spectrum.grid() != grid)
+    detail::fail("the pattern's spectrum (K = ", grid.bound(), ") and the integrand's (K = ",
+                 integrand_spectrum.grid().bound(), ") are on different grids");
   const std::int64_t K = grid.bound();
-  const auto view = detail::as_view(pattern);
 
   std::vector<CompensatedSum> shells(static_cast<std::size_t>(K) + 1);
   CompensatedSum worst;
   AliasingError result;
   result.K = K;
-  for (std::size_t flat = 0; flat < grid.size(); ++flat) {
-    const Frequency<Dim> k = grid.frequency(flat);
-    const std::complex<double> fk = f.coefficient(k), sk = pattern_spectrum[flat];
+  Frequency<Dim> k;
+  k.fill(-K);
+  for (std::size_t flat = 0; flat < grid.size(); ++flat, detail::next_frequency<Dim>(k, K)) {
+    const std::complex<double> fk = integrand_spectrum[flat], sk = pattern_spectrum[flat];
     const std::int64_t m = max_norm<Dim>(k);
     if (m == 0) {
       result.dc_term = (sk.real() - 1.0) * fk.real();
@@ -117,12 +120,23 @@ AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& patter
   result.value = result.partial_sums.back();
   result.aliasing = result.value - result.dc_term;
   result.worst_case = worst.value();
-  if constexpr (has_tail_bound_v<F>) {
+  if (integrand_tail) {
+    const auto view = detail::as_view(pattern);
     CompensatedSum mass;
     for (std::size_t i = 0; i < view.size(); ++i) mass.add(std::abs(view.weight(i)));
-    result.truncation_bound = detail::rounded_up(mass.value() * static_cast<double>(f.tail_bound(K)));
+    result.truncation_bound = detail::rounded_up(mass.value() * *integrand_tail);
   }
   return result;
+}
+
+/// The error as aliasing at DC, from the pattern's exact spectrum `pattern_spectrum`
+/// (computed on the grid the analysis uses) and the integrand's coefficients.
+template <class Pattern, class F, int Dim = F::dimension>
+AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& pattern_spectrum, const F& f) {
+  detail::require_coefficients<F>();
+  std::optional<double> tail;
+  if constexpr (has_tail_bound_v<F>) tail = static_cast<double>(f.tail_bound(pattern_spectrum.grid().bound()));
+  return aliasing_error(pattern, pattern_spectrum, integrand_spectrum(f, pattern_spectrum.grid()), tail);
 }
 
 /// The error as aliasing at DC over the frequencies of `grid` (the pattern's

@@ -61,6 +61,12 @@ inline void check_allocation(std::size_t count, std::size_t element_bytes, const
     fail(what, " needs ", bytes, " bytes, more than this machine's ", memory, " bytes of memory");
 }
 
+/// Steps k to the next frequency of the grid ‖k‖∞ ≤ K in flat order (axis 0 fastest).
+template <int Dim>
+void next_frequency(Frequency<Dim>& k, std::int64_t K) noexcept {
+  for (int j = 0; j < Dim && ++k[j] > K; ++j) k[j] = -K;
+}
+
 }  // namespace detail
 
 /// All integer frequencies k with |k_j| ≤ K on every axis: (2K+1)^Dim of them.

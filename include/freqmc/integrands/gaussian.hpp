@@ -4,8 +4,8 @@
 //   f(x) = Σ_{n ∈ Z^Dim} exp(−½ (x − c − n)ᵀ Σ⁻¹ (x − c − n)),
 //   I = f̂(0) = (2π)^{Dim/2} √det Σ,   f̂(k) = I · exp(−2π² kᵀΣk) · e^{−2πi k·c}.
 // Tail: kᵀΣk ≥ Σ_j a_j k_j² (a_j = Σ_jj when Σ is diagonal, else λ_min(Σ)), so the
-// tail is a product-form sum bounded through Σ_{n>K} e^{−b n²} ≤ ∫_K^∞ e^{−b t²} dt
-// = √π erfc(√b K)/(2√b), b = 2π² a_j.
+// tail is a product-form sum bounded through Σ_{n>K} e^{−b n²} ≤ e^{−b(K+1)²} +
+// ∫_{K+1}^∞ e^{−b t²} dt, the integral being √π erfc(√b (K+1))/(2√b), b = 2π² a_j.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -85,7 +85,10 @@ class Gaussian {
         s += 2.0 * term;
       }
       inner[j] = s;
-      outer[j] = std::sqrt(detail::pi / b) * std::erfc(std::sqrt(b) * static_cast<double>(K));
+      // Σ_{|n|>K} e^{−bn²} ≤ 2(e^{−b(K+1)²} + ∫_{K+1}^∞ e^{−bt²} dt): the first term
+      // exactly, the rest under the decreasing integrand.
+      const double first = static_cast<double>(K) + 1.0;
+      outer[j] = 2.0 * std::exp(-b * first * first) + std::sqrt(detail::pi / b) * std::erfc(std::sqrt(b) * first);
     }
     return detail::rounded_up(integral_ * detail::box_complement_bound<Dim>(inner, outer));
   }

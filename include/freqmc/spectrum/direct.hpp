@@ -150,33 +150,34 @@ void accumulate_grid_products(const View& pattern, const GridFactors<Dim>& g, st
   std::vector<double> x(static_cast<std::size_t>(Dim) * B), w(B), scale(B), rc(B), rs(B);
   std::array<std::vector<double>, F> table;
   for (int f = 0; f < F; ++f) table[f].resize(static_cast<std::size_t>(2 * g.count[f]) * B);
-  RowMajorMatrix weighted(static_cast<Eigen::Index>(g.rows()), static_cast<Eigen::Index>(B));
+  RowMajorMatrix weighted;
   std::vector<double> products(g.total());
+  using Table = Eigen::Map<const RowMajorMatrix, Eigen::Unaligned, Eigen::OuterStride<>>;
 
   const auto rows = static_cast<Eigen::Index>(g.rows()), cols = static_cast<Eigen::Index>(g.cols());
   for (std::size_t chunk = first; chunk < last; ++chunk) {
     const std::size_t begin = chunk * B, b = std::min(B, n - begin);
-    // Gather the chunk; padding points carry zero weight.
+    const auto depth = static_cast<Eigen::Index>(b);  // a short last chunk costs only its points
     for (int j = 0; j < Dim; ++j)
-      for (std::size_t i = 0; i < B; ++i) x[j * B + i] = i < b ? pattern.coordinate(j, begin + i) : 0.0;
-    for (std::size_t i = 0; i < B; ++i) w[i] = i < b ? pattern.weight(begin + i) : 0.0;
+      for (std::size_t i = 0; i < b; ++i) x[j * B + i] = pattern.coordinate(j, begin + i);
+    for (std::size_t i = 0; i < b; ++i) w[i] = pattern.weight(begin + i);
     for (int f = 0; f < F; ++f)
-      trig_table(&x[static_cast<std::size_t>(g.axis[f]) * B], B, g.step[f], g.count[f], table[f].data(), B,
+      trig_table(&x[static_cast<std::size_t>(g.axis[f]) * B], b, g.step[f], g.count[f], table[f].data(), B,
                  rc.data(), rs.data());
 
-    const Eigen::Map<const RowMajorMatrix> row_table(table[0].data(), rows, static_cast<Eigen::Index>(B));
-    const Eigen::Map<const RowMajorMatrix> col_table(table[1].data(), cols, static_cast<Eigen::Index>(B));
+    const Table row_table(table[0].data(), rows, depth, Eigen::OuterStride<>(static_cast<Eigen::Index>(B)));
+    const Table col_table(table[1].data(), cols, depth, Eigen::OuterStride<>(static_cast<Eigen::Index>(B)));
     for (std::size_t o = 0; o < g.outer(); ++o) {
       // Weights times the rows of the outer factors selected by o.
-      std::copy(w.begin(), w.end(), scale.begin());
+      std::copy(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(b), scale.begin());
       std::size_t rest = o;
       for (int f = 2; f < F; ++f) {
         const std::size_t r = rest % static_cast<std::size_t>(2 * g.count[f]);
         rest /= static_cast<std::size_t>(2 * g.count[f]);
         const double* const t = table[f].data() + r * B;
-        for (std::size_t i = 0; i < B; ++i) scale[i] *= t[i];
+        for (std::size_t i = 0; i < b; ++i) scale[i] *= t[i];
       }
-      const Eigen::Map<const Eigen::RowVectorXd> s(scale.data(), static_cast<Eigen::Index>(B));
+      const Eigen::Map<const Eigen::RowVectorXd> s(scale.data(), depth);
       weighted = row_table.array().rowwise() * s.array();
       Eigen::Map<Eigen::MatrixXd> out(products.data() + o * g.block(), rows, cols);
       out.noalias() = weighted * col_table.transpose();
@@ -225,8 +226,9 @@ void assemble_grid_spectrum(const CompensatedArray& P, const GridFactors<Dim>& g
       out[static_cast<std::size_t>(K - k)] = {re, -im};
     }
   } else {
+    Frequency<Dim> k;
+    k.fill(-K);
     for (std::size_t flat = 0; flat < out.size(); ++flat) {
-      const Frequency<Dim> k = out.grid().frequency(flat);
       double re = 0.0, im = 0.0;
       for (unsigned T = 0; T < (1u << Dim); ++T) {
         // Index of P_T(|k|) and the factor (−i)^{|T|} Π_{j∈T} σ_j.
@@ -250,6 +252,7 @@ void assemble_grid_spectrum(const CompensatedArray& P, const GridFactors<Dim>& g
         im += ci * p;
       }
       out[flat] = {re, im};
+      next_frequency<Dim>(k, K);
     }
   }
 }
