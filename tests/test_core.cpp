@@ -116,10 +116,11 @@ TEST_CASE("sin and cos of 2πt are within 1.5 ulp of the scale", "[phase]") {
   double worst = 0;
   const RandomStream s(12, 0, 0);
   for (int trial = 0; trial < 200000; ++trial) {
-    const double t = (s.uniform(trial) - 0.5) * (trial % 2 ? 4.0 : 1e-3);
+    const double scale = trial % 3 == 0 ? 1e-3 : trial % 3 == 1 ? 4.0 : 0x1.0p20;  // large t: exact reduction
+    const double t = (s.uniform(trial) - 0.5) * scale;
     double sv, cv;
     detail::sincos_turn(t, sv, cv);
-    const long double a = 2.0L * oracle::kPi * t;
+    const long double a = 2.0L * oracle::kPi * (t - std::round(static_cast<long double>(t)));
     worst = std::max({worst, std::abs(static_cast<double>(sv - std::sin(a))),
                       std::abs(static_cast<double>(cv - std::cos(a)))});
   }
@@ -203,7 +204,8 @@ TEST_CASE("frequency grids index every k and refuse sizes that overflow or excee
   CHECK(g.frequency(1) == Frequency<3>{-1, -2, -2});  // axis 0 varies fastest
   CHECK_THROWS_AS(FrequencyGrid<1>(-1), freqmc::invalid_argument);
   CHECK_THROWS_WITH(FrequencyGrid<4>(std::int64_t{1} << 20), Catch::Matchers::Contains("overflows"));
-  CHECK_THROWS_AS(FrequencyGrid<1>((std::int64_t{1} << 52) + 1), freqmc::invalid_argument);
+  CHECK_THROWS_AS(FrequencyGrid<1>((std::int64_t{1} << 48) + 1), freqmc::invalid_argument);
+  CHECK_NOTHROW(FrequencyGrid<1>(std::int64_t{1} << 48));
   // 2^48 frequencies fit in size_t but not in memory.
   CHECK_THROWS_WITH(Spectrum<2>(FrequencyGrid<2>(std::int64_t{1} << 23)), Catch::Matchers::Contains("memory"));
   Spectrum<2> s(FrequencyGrid<2>(1));

@@ -76,12 +76,13 @@ class FrequencyGrid {
 
  public:
   static constexpr int dimension = Dim;
-  /// Bound on K: phases k·x are exact for |k| < 2^52 (core/phase.hpp).
-  static constexpr std::int64_t max_bound = std::int64_t{1} << 52;
+  /// Bound on K: phases k·x are exact for |k·x| < 2^50 (core/phase.hpp), with room
+  /// for the 1-D evaluator's split k = k₀ + M k₁ and sums over Dim axes.
+  static constexpr std::int64_t max_bound = std::int64_t{1} << 48;
 
   explicit FrequencyGrid(std::int64_t K) : K_(K) {
     if (K < 0 || K > max_bound)
-      detail::fail("frequency bound K = ", K, " must lie in [0, 2^52]");
+      detail::fail("frequency bound K = ", K, " must lie in [0, 2^48]");
     const std::size_t side = static_cast<std::size_t>(2 * K + 1);
     std::size_t count = 1;
     for (int j = 0; j < Dim; ++j) {
@@ -134,9 +135,9 @@ class FrequencyList {
   explicit FrequencyList(Matrix frequencies) : frequencies_(std::move(frequencies)) {
     for (Eigen::Index m = 0; m < frequencies_.cols(); ++m)
       for (int j = 0; j < Dim; ++j)
-        if (!std::isfinite(frequencies_(j, m)) || std::abs(frequencies_(j, m)) >= 0x1.0p52)
+        if (!std::isfinite(frequencies_(j, m)) || std::abs(frequencies_(j, m)) >= 0x1.0p48)
           detail::fail("frequency ", m, ", component ", j, " is ", frequencies_(j, m),
-                       ": components must be finite with magnitude below 2^52");
+                       ": components must be finite with magnitude below 2^48");
   }
   /// The integer frequencies ks, as a list.
   explicit FrequencyList(const std::vector<Frequency<Dim>>& ks) : FrequencyList(to_matrix(ks)) {}

@@ -5,35 +5,48 @@
 //   t = k·x mod 1   (error-free: the product k·x is split exactly by one fma),
 //   (sin 2πt, cos 2πt) by an exact quarter-turn reduction and Taylor polynomials,
 // so that |k| = 10^6 or 10^9 costs no more digits than |k| = 1: the only rounding
-// of the phase is that of the reduced value t ∈ [0, 1), at most 2^-54.
+// of the phase is that of the reduced value t, at most 2^-54 in absolute terms.
+// All of it is branch-free and free of libm calls, so loops over arrays vectorize.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
+#include <utility>
+
+#if defined(__FAST_MATH__)
+#error "freqmc needs IEEE arithmetic: its error-free products and compensated sums do not survive -ffast-math"
+#endif
 
 namespace freqmc {
 namespace detail {
 
-/// (k·x) mod 1 for a double k with |k·x| < 2^52 (an integer k: the product
-/// k·x = p + e is exact, p the rounded product and e = fma(k, x, −p)). The
-/// result lies in [−2^-52, 1 + 2^-52]; only its final rounding is inexact.
+/// The integer nearest to x (ties to even) for |x| < 2^51: adding 1.5·2^52 leaves
+/// no fraction bits, so the sum rounds x exactly once.
+inline double nearest_integer(double x) noexcept {
+  constexpr double kShift = 0x1.8p52;
+  return (x + kShift) - kShift;
+}
+
+/// A representative in [−1/2 − 2^-52, 1/2 + 2^-52] of (k·x) mod 1, for |k·x| < 2^50
+/// (k integer-valued: the product k·x = p + e is exact, p the rounded product and
+/// e = fma(k, x, −p)). Only the final addition rounds.
 inline double phase(double k, double x) noexcept {
   const double p = k * x;
   const double e = std::fma(k, x, -p);
-  return (p - std::floor(p)) + e;  // p − floor(p) is exact
+  return (p - nearest_integer(p)) + e;  // p − nearest(p) is exact
 }
 
-/// Σ_j (k_j·x_j) mod 1 for D pairs, each product split exactly.
+/// A representative in [−D/2 − 2^-50, D/2 + 2^-50] of Σ_j (k_j·x_j) mod 1, for D
+/// pairs with |k_j·x_j| < 2^50, each product split exactly.
 template <int D>
 inline double phase(const double* k, const double* x) noexcept {
   double fraction = 0.0, residual = 0.0;
   for (int j = 0; j < D; ++j) {
     const double p = k[j] * x[j];
     residual += std::fma(k[j], x[j], -p);
-    fraction += p - std::floor(p);
+    fraction += p - nearest_integer(p);
   }
-  const double t = fraction + residual;
-  return t - std::floor(t);
+  return fraction + residual;
 }
 
 /// Taylor coefficients of sin(2πr) = r Σ_m S[m] r^{2m} and cos(2πr) = Σ_m C[m] r^{2m},
@@ -58,21 +71,26 @@ struct TurnPolynomials {
 };
 inline constexpr TurnPolynomials kTurn{};
 
-/// sin(2πt) and cos(2πt) for |t| < 2^50, within about 1 ulp. Branch-free, so that
-/// loops over arrays of t vectorize.
+/// Horner's rule on c[0] + c[1] z + … + c[N−1] z^{N−1}, unrolled at compile time (a
+/// loop over the coefficients would keep callers' loops from vectorizing).
+template <std::size_t... I>
+inline double horner(const double (&c)[sizeof...(I)], double z, std::index_sequence<I...>) noexcept {
+  double p = 0.0;
+  ((p = p * z + c[sizeof...(I) - 1 - I]), ...);
+  return p;
+}
+
+/// sin(2πt) and cos(2πt) for |t| < 2^48, within about 1 ulp.
 inline void sincos_turn(double t, double& s, double& c) noexcept {
-  const double q = std::nearbyint(4.0 * t);  // nearest quarter turn
-  const double r = t - 0.25 * q;             // exact (Sterbenz), |r| ≤ 1/8
+  const double q = nearest_integer(4.0 * t);  // nearest quarter turn
+  const double r = t - 0.25 * q;              // exact (Sterbenz), |r| ≤ 1/8
   const double r2 = r * r;
-  double ps = kTurn.sin[TurnPolynomials::kTerms - 1];
-  double pc = kTurn.cos[TurnPolynomials::kTerms - 1];
-  for (int m = TurnPolynomials::kTerms - 2; m >= 0; --m) {
-    ps = ps * r2 + kTurn.sin[m];
-    pc = pc * r2 + kTurn.cos[m];
-  }
-  const double sr = ps * r, cr = pc;
-  // Rotate by q quarter turns: exact swaps and sign changes.
-  const double quadrant = q - 4.0 * std::floor(0.25 * q);  // 0, 1, 2 or 3
+  constexpr auto terms = std::make_index_sequence<TurnPolynomials::kTerms>{};
+  const double sr = horner(kTurn.sin, r2, terms) * r, cr = horner(kTurn.cos, r2, terms);
+  // Rotate by q quarter turns (q mod 4, as q − 4·nearest(q/4) ∈ {−2, …, 2}): exact
+  // swaps and sign changes.
+  double quadrant = q - 4.0 * nearest_integer(0.25 * q);
+  quadrant = quadrant < 0.0 ? quadrant + 4.0 : quadrant;  // 0, 1, 2 or 3
   const bool odd = quadrant == 1.0 || quadrant == 3.0;
   const double ss = odd ? cr : sr, cc = odd ? sr : cr;
   s = quadrant >= 2.0 ? -ss : ss;

@@ -42,7 +42,7 @@ class TrigonometricPolynomial {
     for (const Term& t : terms) {
       if (max_norm<Dim>(t.k) == 0) detail::fail("a term's frequency must be non-zero (the mean is f̂(0))");
       if (max_norm<Dim>(t.k) >= FrequencyGrid<Dim>::max_bound)
-        detail::fail("a term's frequency ‖k‖∞ = ", max_norm<Dim>(t.k), " must be below 2^52");
+        detail::fail("a term's frequency ‖k‖∞ = ", max_norm<Dim>(t.k), " must be below 2^48");
       if (!std::isfinite(t.coefficient.real()) || !std::isfinite(t.coefficient.imag()))
         detail::fail("a term's coefficient is not finite");
       terms_.push_back(canonical(t));

@@ -283,7 +283,7 @@ std::complex<double> spectrum_at(const double* omega, const double* data, std::s
         const double xj = data[static_cast<std::size_t>(j) * n + begin + i];
         const double p = omega[j] * xj;
         residual += std::fma(omega[j], xj, -p);
-        fraction += p - std::floor(p);
+        fraction += p - nearest_integer(p);
       }
       t[i] = fraction + residual;
     }

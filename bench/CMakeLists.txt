@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: MIT
+# Benchmarks time code compiled here, for this machine: -O3 -march=native.
+find_package(benchmark 1.7 REQUIRED)
+add_executable(bench_direct_spectrum bench_direct_spectrum.cpp)
+target_link_libraries(bench_direct_spectrum PRIVATE freqmc::freqmc freqmc_project_options benchmark::benchmark)
+target_compile_options(bench_direct_spectrum PRIVATE -O3 -march=native -DNDEBUG
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)  # Eigen's AVX-512 intrinsics under GCC 12
