@@ -174,8 +174,15 @@ class Spectrum {
   const FrequencyGrid<Dim>& grid() const noexcept { return grid_; }
   std::size_t size() const noexcept { return values_.size(); }
 
-  value_type& operator()(const Frequency<Dim>& k) noexcept { return values_[grid_.index(k)]; }
-  const value_type& operator()(const Frequency<Dim>& k) const noexcept { return values_[grid_.index(k)]; }
+  /// Unchecked access (FREQMC_ASSERT in debug builds); at() checks.
+  value_type& operator()(const Frequency<Dim>& k) noexcept {
+    FREQMC_ASSERT(grid_.contains(k));
+    return values_[grid_.index(k)];
+  }
+  const value_type& operator()(const Frequency<Dim>& k) const noexcept {
+    FREQMC_ASSERT(grid_.contains(k));
+    return values_[grid_.index(k)];
+  }
   /// Checked access: throws for k outside the grid.
   const value_type& at(const Frequency<Dim>& k) const {
     if (!grid_.contains(k)) detail::fail("frequency with ‖k‖∞ = ", max_norm<Dim>(k), " is outside the grid K = ", grid_.bound());
@@ -184,8 +191,14 @@ class Spectrum {
 
   value_type* data() noexcept { return values_.data(); }
   const value_type* data() const noexcept { return values_.data(); }
-  value_type& operator[](std::size_t flat) noexcept { return values_[flat]; }
-  const value_type& operator[](std::size_t flat) const noexcept { return values_[flat]; }
+  value_type& operator[](std::size_t flat) noexcept {
+    FREQMC_ASSERT(flat < values_.size());
+    return values_[flat];
+  }
+  const value_type& operator[](std::size_t flat) const noexcept {
+    FREQMC_ASSERT(flat < values_.size());
+    return values_[flat];
+  }
 
  private:
   FrequencyGrid<Dim> grid_;

@@ -92,7 +92,8 @@ enum class ImportanceWeights {
   self_normalized,  ///< w_i = p(x_i)⁻¹ / Σ_j p(x_j)⁻¹; Ŝ(0) = 1
 };
 
-/// Importance sampling of `density` through the points of `base` (a 1-D generator).
+/// Importance sampling of `density` through the points of `base` (a 1-D generator;
+/// only its points are used, as the u_i, not its weights).
 template <class Density, class Base = Poisson<1>>
 struct Importance {
   static constexpr int dimension = 1;

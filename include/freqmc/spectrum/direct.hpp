@@ -278,14 +278,9 @@ std::complex<double> spectrum_at(const double* omega, const double* data, std::s
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
     const std::size_t b = std::min(kChunk, n - begin);
     for (std::size_t i = 0; i < b; ++i) {
-      double fraction = 0.0, residual = 0.0;
-      for (int j = 0; j < Dim; ++j) {
-        const double xj = data[static_cast<std::size_t>(j) * n + begin + i];
-        const double p = omega[j] * xj;
-        residual += std::fma(omega[j], xj, -p);
-        fraction += p - nearest_integer(p);
-      }
-      t[i] = fraction + residual;
+      double x[Dim];
+      for (int j = 0; j < Dim; ++j) x[j] = data[static_cast<std::size_t>(j) * n + begin + i];
+      t[i] = phase<Dim>(omega, x);
     }
     for (std::size_t i = 0; i < b; ++i) sincos_turn(t[i], s[i], c[i]);
     // Fixed lanes: the same order whatever the compiler vectorizes.
