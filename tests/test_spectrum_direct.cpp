@@ -127,16 +127,17 @@ TEST_CASE("one point: Ŝ(k) = w e^{-2πi k·x}; the grid is Hermitian; list and 
 }
 
 TEST_CASE("the rotation recurrence drifts less than its bound between anchors", "[direct]") {
-  // Rows between exact anchors come from z ← z·r. Bound: 15 steps × (error of r,
-  // about 2u, plus the rounding of one complex product, about 3u) + the anchor's 2u
-  // = 77u < 1e-14.
-  const std::size_t b = 512;
+  // Rows between exact anchors come from z ← z·r. The rounding of r (about 2u) is the
+  // same at every step, so without anchors the error grows linearly, ~k·2u (4096
+  // rows: ~1e-12). With an anchor every 16 rows the bound is 15 steps × (2u for r +
+  // 3u for one complex product) + 2u for the anchor = 77u < 1e-14.
+  const std::size_t b = 64;
   const RandomStream s(10, 0, 0);
   std::vector<double> x(b), rc(b), rs(b);
   for (std::size_t i = 0; i < b; ++i) x[i] = s.uniform(i);
   x[0] = detail::kBelowOne;
   for (std::int64_t step : {1, 1000, 999983}) {
-    const std::int64_t count = 64;
+    const std::int64_t count = 4096;
     std::vector<double> table(2 * count * b);
     detail::trig_table(x.data(), b, step, count, table.data(), b, rc.data(), rs.data());
     double worst = 0.0;
