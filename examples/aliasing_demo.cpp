@@ -63,11 +63,10 @@ void analyse(std::vector<Row>& rows, const std::vector<Case<Dim>>& cases, const 
     r.worst_case = e.worst_case;
     r.gap = std::abs(r.measured - r.spectral);
     r.coarse_gap = std::abs(r.measured - e.partial_sums[static_cast<std::size_t>(K / 16)]);
-    // Allowance for rounding: the evaluator's 1e-13·Σ|w_i| per Ŝ(k) times Σ|f̂(k)| (≤ 2 here).
-    const double rounding = 2e-13 * std::max(1.0, e.worst_case);
+    // rounding_bound (1e-13·Σ|w_i|·Σ|f̂(k)|) also covers the measured error's few-ulp rounding.
     if (e.bounded()) {
-      r.bound = *e.truncation_bound;
-      r.verdict = r.gap <= r.bound + rounding ? "equal, within the bound" : "DISAGREE";
+      r.bound = *e.truncation_bound + e.rounding_bound;
+      r.verdict = r.gap <= r.bound ? "equal, within the bound" : "DISAGREE";
     } else {
       r.verdict = "limit of partial sums: gap " + format(r.coarse_gap).substr(1) + " at K/16";
     }
@@ -120,8 +119,8 @@ int main(int argc, char** argv) {
   std::printf("freqmc: the integration error is the aliasing at DC\n");
   std::printf("  measured  = sum_i w_i f(x_i) - I\n");
   std::printf("  spectral  = (S(0) - 1) f(0) + sum_{0 < |k|inf <= K} f^(k) conj(S^(k))\n");
-  std::printf("  bound     = sum_i |w_i| * sum_{|k|inf > K} |f^(k)|   (none where that sum diverges:\n");
-  std::printf("              discontinuous integrands, whose spectral error is only a limit)\n\n");
+  std::printf("  bound     = sum_i |w_i| * sum_{|k|inf > K} |f^(k)| + rounding   (none where that sum\n");
+  std::printf("              diverges: discontinuous integrands, whose spectral error is only a limit)\n\n");
   std::string last;
   for (const Row& r : rows) {
     const std::string group = r.dimension + "  " + r.integrand;
@@ -130,7 +129,7 @@ int main(int argc, char** argv) {
                   "measured", "spectral", "|gap|", "bound", "agreement");
       last = group;
     }
-    const std::string bound = r.bound < 0 ? "none" : r.bound < 1e-290 ? "0" : format(r.bound).substr(1);
+    const std::string bound = r.bound < 0 ? "none" : format(r.bound).substr(1);
     std::printf("  %-28s %4zu %6lld  %-11s %-11s %-10s %-10s  %s\n", r.pattern.c_str(), r.points,
                 static_cast<long long>(r.K), format(r.measured).c_str(), format(r.spectral).c_str(),
                 format(r.gap).substr(1).c_str(), bound.c_str(), r.verdict.c_str());

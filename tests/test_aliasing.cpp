@@ -309,10 +309,17 @@ TEST_CASE("unnormalized importance sampling: the DC term (Ŝ(0) − 1)·f̂(0) a
     const AliasingError e = aliasing_error(p, f, FrequencyGrid<1>(16));
     INFO("realization " << r);
     CHECK(std::abs(dc) > 1e-4);  // present in every instance
-    CHECK(std::abs(e.dc_term - dc) <= 4 * 0x1.0p-53 * 1.5);
-    CHECK(e.partial_sums[0] == e.dc_term);
+    // Ŝ(0) = Σ w_i within kTolerance·Σ|w_i| (the evaluator), times f̂(0) = 1.5.
+    CHECK(std::abs(e.dc_term - dc) <= kTolerance * oracle::mass(p) * 1.5);
     CHECK(std::abs(integration_error(p, f) - e.value) <= kTolerance * oracle::mass(p) * f.l1_norm());
-    CHECK(std::abs(e.dc_term + e.aliasing - e.value) <= 1e-16);
+    // The k ≠ 0 part on its own, against the oracle's spectrum.
+    oracle::LongSum aliasing;
+    for (std::int64_t k = -16; k <= 16; ++k)
+      if (k != 0) {
+        const std::complex<double> c = f.coefficient({k}) * std::conj(oracle::spectrum<1>(p, Frequency<1>{k}));
+        aliasing.add(c.real());
+      }
+    CHECK(std::abs(e.aliasing - static_cast<double>(aliasing.value())) <= e.rounding_bound);
   }
 }
 
@@ -341,9 +348,23 @@ TEST_CASE("per-frequency contributions add up to the error; the worst case bound
   const FrequencyGrid<2> g(9);
   const Spectrum<2> c = error_contributions(p, f, g);
   const AliasingError e = aliasing_error(p, f, g);
-  oracle::LongSum sum;
-  for (std::size_t i = 0; i < c.size(); ++i) sum.add(c[i].real());
-  CHECK(std::abs(static_cast<double>(sum.value()) - e.value) <= 1e-16);
+  // The same terms summed twice, compensated: the two sums agree within 4u·Σ|terms|.
+  oracle::LongSum sum, size;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    sum.add(c[i].real());
+    size.add(std::abs(c[i]));
+  }
+  CHECK(std::abs(static_cast<double>(sum.value()) - e.value) <= 4 * 0x1.0p-53 * static_cast<double>(size.value()));
+  // The spectral value against the oracle's spectra, within the reported rounding bound.
+  oracle::LongSum exact;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const auto k = g.frequency(i);
+    const std::complex<double> s = oracle::spectrum<2>(p, k);
+    exact.add(max_norm<2>(k) == 0 ? (s.real() - 1.0) * f.integral()
+                                  : (f.coefficient(k) * std::conj(s)).real());
+  }
+  CHECK(std::abs(e.value - static_cast<double>(exact.value())) <= e.rounding_bound);
+  CHECK(e.rounding_bound < 1e-12);
   for (Frequency<2> k : std::vector<Frequency<2>>{{1, 0}, {-3, 7}, {9, 9}})
     CHECK(std::abs(c(k) - f.coefficient(k) * std::conj(oracle::spectrum<2>(p, k))) <= kTolerance);
   CHECK(std::abs(e.aliasing) <= e.worst_case);

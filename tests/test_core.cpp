@@ -30,6 +30,13 @@ TEST_CASE("a random stream is a pure function of (seed, realization, dimension, 
   CHECK(a.bits(0) != RandomStream(7, 4, 1).bits(0));
   CHECK(a.bits(0) != RandomStream(7, 3, 2).bits(0));
   CHECK(a.bits(0) != a.bits(1));
+  // Domains separate streams whatever the seeds; indices go to 2^40 without wrapping.
+  CHECK(a.bits(0) != RandomStream(7, 3, 1, StreamDomain::shift).bits(0));
+  CHECK(a.bits(0) != RandomStream(7, 3, 1, StreamDomain::integrand).bits(0));
+  CHECK(a.bits(0) != a.bits(std::uint64_t{1} << 33));
+  CHECK(a.bits(0) != a.bits(std::uint64_t{1} << 39));
+  CHECK(RandomStream(7, RandomStream::max_realization, 1).bits(5) != RandomStream(7, 0, 1).bits(5));
+  CHECK_THROWS_AS(RandomStream(7, RandomStream::max_realization + 1, 1), freqmc::invalid_argument);
   // Uniform doubles stay in [0, 1), even for the all-ones word.
   for (std::uint64_t i = 0; i < 1000; ++i) {
     const double u = a.uniform(i);

@@ -101,7 +101,7 @@ TEST_CASE("trigonometric polynomials: values, coefficients, integral, exact tail
   // Hermitian coefficients; zero outside the band; the tail is exact.
   CHECK(f.coefficient({-2, 3}) == std::conj(f.coefficient({2, -3})));
   CHECK(f.coefficient({7, 0}) == 0.0);
-  CHECK(f.tail_bound(6) == 0x1.0p-1000);  // only the rounding margin
+  CHECK(f.tail_bound(6) == 0.0);
   for (std::int64_t K : {0, 1, 3, 5}) {
     const double brute = brute_tail<2>(f, K, 6);
     CHECK(f.tail_bound(K) >= brute);

@@ -75,6 +75,7 @@ TEST_CASE("a regular grid's spectrum is a Dirac comb", "[regular]") {
   CHECK_THROWS_AS(patterns::regular<1>(0), freqmc::invalid_argument);
   CHECK_THROWS_AS(patterns::regular<1>(4, 1.0), freqmc::invalid_argument);
   CHECK_THROWS_AS(patterns::Regular<2>{}(15, 0), freqmc::invalid_argument);
+  CHECK_THROWS_WITH(patterns::regular<3>(std::size_t{1} << 22), Catch::Matchers::Contains("too large"));
 }
 
 TEST_CASE("Poisson sampling has a flat expected power spectrum, E|Ŝ(k)|² = 1/N", "[poisson][statistics]") {
@@ -299,6 +300,61 @@ TEST_CASE("a Cranley–Patterson shift multiplies the spectrum by a phase", "[sh
   CHECK(shifted(8, 1).points() == shifted(8, 1).points());
   CHECK(shifted(8, 1).points() != shifted(8, 2).points());
   CHECK_THROWS_AS(patterns::cranley_patterson(p, Point<2>(1.0, 0.0)), freqmc::invalid_argument);
+}
+
+TEST_CASE("a random shift makes jitter and Latin hypercube stationary, even with equal seeds",
+          "[shift][statistics]") {
+  // With u uniform and independent of the pattern, E Ŝ'(k) = 0 for k ≠ 0 and
+  // E[Ŝ'(k) conj Ŝ'(k')] = 0 for k ≠ k' (DESIGN §3). Both generators use seed 0: the
+  // shift's stream domain keeps u independent of the points. Moments whose frequencies
+  // do not sum to 0 vanish: z-tests on the real and imaginary parts of 6 of them over
+  // 20 000 realizations, α = 1e-3 over 12 tests: |z| < 3.97.
+  const patterns::CranleyPatterson<patterns::Jittered<1>> jitter{};
+  const patterns::CranleyPatterson<patterns::LatinHypercube<2>> lhs{};
+  std::vector<std::vector<double>> moments(12);
+  for (std::uint64_t r = 0; r < 20000; ++r) {
+    const auto p = jitter(4, r);
+    const auto s1 = oracle::spectrum<1>(p, Frequency<1>{1}), s2 = oracle::spectrum<1>(p, Frequency<1>{2});
+    const auto q = lhs(4, r);
+    const auto t1 = oracle::spectrum<2>(q, Frequency<2>{1, 0}), t2 = oracle::spectrum<2>(q, Frequency<2>{1, 1});
+    const std::complex<double> m[6] = {s1, s1 * std::conj(s2), s1 * s2, t1, t1 * std::conj(t2), t2};
+    for (int j = 0; j < 6; ++j) {
+      moments[2 * j].push_back(m[j].real());
+      moments[2 * j + 1].push_back(m[j].imag());
+    }
+  }
+  for (std::size_t j = 0; j < moments.size(); ++j) {
+    const auto e = mean_of(moments[j]);
+    INFO("moment " << j / 2 << (j % 2 ? " (imaginary)" : " (real)") << ": " << e.mean << " ± " << e.standard_error);
+    CHECK(std::abs(e.mean) < 3.97 * e.standard_error);
+  }
+}
+
+TEST_CASE("a piecewise-constant density gives every point its own bin's density", "[importance]") {
+  // 49 bins: fl(b/49)·49 ≠ b for some b, so a point at a bin's first double must not
+  // be looked up in the bin before. Regular bases put u exactly on bin boundaries
+  // (u = 0 on the empty bin 0's edge).
+  std::vector<double> values(49, 1.0);
+  values[0] = 0.0;
+  values[1] = 5.0;
+  values[30] = 0.0;
+  const patterns::PiecewiseConstantDensity density(values);
+  const patterns::Importance<patterns::PiecewiseConstantDensity, patterns::Regular<1>> is{
+      density, patterns::ImportanceWeights::unnormalized, {}};
+  for (std::size_t N : {49u, 98u, 1000u}) {
+    const auto p = is(N, 0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double x = p.coordinate(0, i);
+      const std::size_t b = density.bin(x);
+      INFO("N = " << N << ", x = " << x << " in bin " << b);
+      REQUIRE(values[b] > 0.0);
+      REQUIRE(x >= static_cast<double>(b) / 49.0);
+      REQUIRE(x < static_cast<double>(b + 1) / 49.0);
+      // w = 1/(N p(x)), up to two roundings.
+      REQUIRE(p.weight(i) == Approx(1.0 / (static_cast<double>(N) * density.pdf(x))).epsilon(4 * 0x1.0p-53));
+    }
+  }
+  for (std::size_t b = 0; b < 49; ++b) CHECK(density.bin(static_cast<double>(b) / 49.0) == b);
 }
 
 TEST_CASE("a product pattern's spectrum is the product of the spectra", "[product]") {

@@ -117,6 +117,7 @@ TEST_CASE("one point: Ŝ(k) = w e^{-2πi k·x}; the grid is Hermitian; list and 
     CHECK(std::abs(s[f] - oracle::spectrum<2>(p, k)) <= 2.5 * kTolerance);
     CHECK(s({-k[0], -k[1]}) == std::conj(s[f]));
   }
+  CHECK(std::abs(direct_spectrum(p, Frequency<2>{3, -5}) - s({3, -5})) <= 2.5 * kTolerance);
   const auto q = hard_pattern<3>(700, 9);
   const Spectrum<3> g = direct_spectrum(q, FrequencyGrid<3>(4));
   std::vector<Frequency<3>> ks;

@@ -66,15 +66,20 @@ struct AliasingError {
   double aliasing = 0.0;
   /// Σ_{0<‖k‖∞≤K} |f̂(k)||Ŝ(k)|: the error if every phase interfered the worst way.
   double worst_case = 0.0;
-  /// ≥ |(I_N − I) − value|, when a finite bound exists.
+  /// ≥ |Σ_{‖k‖∞>K} f̂(k)·conj(Ŝ(k))|, what the band leaves out, when a finite bound
+  /// exists. Then |(I_N − I) − value| ≤ truncation_bound + rounding_bound, up to the
+  /// rounding of the measured error itself.
   std::optional<double> truncation_bound;
+  /// ≥ the rounding error of `value`: kDirectAccuracy·Σ|w_i|·Σ_{‖k‖∞≤K}|f̂(k)| for the
+  /// pattern's spectrum (as direct_spectrum computes it) plus that of the sums here.
+  double rounding_bound = 0.0;
   /// partial_sums[m] is `value` restricted to ‖k‖∞ ≤ m, m = 0 … K: how the sum converges.
   std::vector<double> partial_sums;
 
   bool bounded() const noexcept { return truncation_bound.has_value(); }
   /// What the truncation bound means, or why there is none.
   const char* truncation() const noexcept {
-    return bounded() ? "rigorous: |error - value| <= Σ|w_i| · Σ_{‖k‖∞>K} |f̂(k)|"
+    return bounded() ? "rigorous: |error - value| <= Σ|w_i| · Σ_{‖k‖∞>K} |f̂(k)| + rounding_bound"
                      : "none: Σ|f̂(k)| diverges for this integrand (a discontinuity), so the spectral sum "
                        "converges only as the limit of its partial sums (to the midpoint at a jump)";
   }
@@ -95,7 +100,7 @@ AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& patter
   const std::int64_t K = grid.bound();
 
   std::vector<CompensatedSum> shells(static_cast<std::size_t>(K) + 1);
-  CompensatedSum worst;
+  CompensatedSum worst, l1;
   AliasingError result;
   result.K = K;
   Frequency<Dim> k;
@@ -103,6 +108,7 @@ AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& patter
   for (std::size_t flat = 0; flat < grid.size(); ++flat, detail::next_frequency<Dim>(k, K)) {
     const std::complex<double> fk = integrand_spectrum[flat], sk = pattern_spectrum[flat];
     const std::int64_t m = max_norm<Dim>(k);
+    l1.add(std::abs(fk));
     if (m == 0) {
       result.dc_term = (sk.real() - 1.0) * fk.real();
       shells[0].add(result.dc_term);
@@ -120,12 +126,13 @@ AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& patter
   result.value = result.partial_sums.back();
   result.aliasing = result.value - result.dc_term;
   result.worst_case = worst.value();
-  if (integrand_tail) {
-    const auto view = detail::as_view(pattern);
-    CompensatedSum mass;
-    for (std::size_t i = 0; i < view.size(); ++i) mass.add(std::abs(view.weight(i)));
-    result.truncation_bound = detail::rounded_up(mass.value() * *integrand_tail);
-  }
+  const auto view = detail::as_view(pattern);
+  CompensatedSum mass;
+  for (std::size_t i = 0; i < view.size(); ++i) mass.add(std::abs(view.weight(i)));
+  // Compensated sums of products: each term within 2u, the sums within 2u of Σ|terms|.
+  const double terms = result.worst_case + std::abs(result.dc_term);
+  result.rounding_bound = detail::kDirectAccuracy * mass.value() * l1.value() + 8.0 * 0x1.0p-53 * terms;
+  if (integrand_tail) result.truncation_bound = detail::rounded_up(mass.value() * *integrand_tail, 4);
   return result;
 }
 

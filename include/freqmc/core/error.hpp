@@ -31,8 +31,9 @@ template <class... Parts>
 }  // namespace detail
 }  // namespace freqmc
 
-/// Precondition checks inside hot loops. Define FREQMC_ASSERT before including
-/// any freqmc header to route them elsewhere (or to nothing).
+/// Precondition checks inside hot loops (unchecked indexing, stream indices). Define
+/// FREQMC_ASSERT before including any freqmc header to route them elsewhere, to a
+/// handler that throws or to nothing; the functions that use it are not noexcept.
 #ifndef FREQMC_ASSERT
 #define FREQMC_ASSERT(condition) assert(condition)
 #endif

@@ -175,11 +175,11 @@ class Spectrum {
   std::size_t size() const noexcept { return values_.size(); }
 
   /// Unchecked access (FREQMC_ASSERT in debug builds); at() checks.
-  value_type& operator()(const Frequency<Dim>& k) noexcept {
+  value_type& operator()(const Frequency<Dim>& k) {
     FREQMC_ASSERT(grid_.contains(k));
     return values_[grid_.index(k)];
   }
-  const value_type& operator()(const Frequency<Dim>& k) const noexcept {
+  const value_type& operator()(const Frequency<Dim>& k) const {
     FREQMC_ASSERT(grid_.contains(k));
     return values_[grid_.index(k)];
   }
@@ -191,11 +191,11 @@ class Spectrum {
 
   value_type* data() noexcept { return values_.data(); }
   const value_type* data() const noexcept { return values_.data(); }
-  value_type& operator[](std::size_t flat) noexcept {
+  value_type& operator[](std::size_t flat) {
     FREQMC_ASSERT(flat < values_.size());
     return values_[flat];
   }
-  const value_type& operator[](std::size_t flat) const noexcept {
+  const value_type& operator[](std::size_t flat) const {
     FREQMC_ASSERT(flat < values_.size());
     return values_[flat];
   }

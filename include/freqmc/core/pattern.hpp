@@ -145,6 +145,8 @@ class SamplingPatternView {
   }
   Point<Dim> point(std::size_t i) const { return points_.col(static_cast<Eigen::Index>(i)); }
   bool uniform_weights() const noexcept { return weights_ == nullptr; }
+  /// The caller's weight array, or null when the weights are uniform (1/N each).
+  const double* weight_data() const noexcept { return weights_; }
 
  private:
   friend class SamplingPattern<Dim>;

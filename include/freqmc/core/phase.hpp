@@ -4,9 +4,11 @@
 // Every exponential e^{−2πi k·x} in freqmc is computed as
 //   t = k·x mod 1   (error-free: the product k·x is split exactly by one fma),
 //   (sin 2πt, cos 2πt) by an exact quarter-turn reduction and Taylor polynomials,
-// so that |k| = 10^6 or 10^9 costs no more digits than |k| = 1: the only rounding
-// of the phase is that of the reduced value t, at most 2^-54 in absolute terms.
-// All of it is branch-free and free of libm calls, so loops over arrays vectorize.
+// so that |k| = 10^6 or 10^9 costs no more digits than |k| = 1: a phase k·x rounds
+// once, when its reduced value t is formed (absolute error ≤ 2^-53), a sum of D of
+// them D times. Everything is branch-free; where the target has FMA instructions
+// (x86-64 with -march=native or -mfma) loops over arrays vectorize, elsewhere
+// std::fma is a correct but slow library call.
 #pragma once
 
 #include <cmath>
@@ -27,17 +29,17 @@ inline double nearest_integer(double x) noexcept {
   return (x + kShift) - kShift;
 }
 
-/// A representative in [−1/2 − 2^-52, 1/2 + 2^-52] of (k·x) mod 1, for |k·x| < 2^50
-/// (k integer-valued: the product k·x = p + e is exact, p the rounded product and
-/// e = fma(k, x, −p)). Only the final addition rounds.
+/// A representative of (k·x) mod 1 of magnitude at most 1/2 + ulp(k·x)/2 (below
+/// 0.52 for |k·x| < 2^48), k integer-valued: the product k·x = p + e is exact, p the
+/// rounded product and e = fma(k, x, −p). Only the final addition rounds.
 inline double phase(double k, double x) noexcept {
   const double p = k * x;
   const double e = std::fma(k, x, -p);
   return (p - nearest_integer(p)) + e;  // p − nearest(p) is exact
 }
 
-/// A representative in [−D/2 − 2^-50, D/2 + 2^-50] of Σ_j (k_j·x_j) mod 1, for D
-/// pairs with |k_j·x_j| < 2^50, each product split exactly.
+/// A representative of Σ_j (k_j·x_j) mod 1 of magnitude at most 0.52·D, for D pairs
+/// with |k_j·x_j| < 2^48, each product split exactly; D roundings in all.
 template <int D>
 inline double phase(const double* k, const double* x) noexcept {
   double fraction = 0.0, residual = 0.0;

@@ -3,15 +3,18 @@
 //
 // Philox4x32-10 (J. K. Salmon, M. A. Moraes, R. O. Dror, D. E. Shaw, "Parallel
 // random numbers: as easy as 1, 2, 3", SC 2011): a keyed bijection of 128-bit
-// counters. A stream is named by (seed, realization, dimension); value i of a
-// stream is a pure function of those four numbers, so realization 7 of a sweep
+// counters. A stream is named by (seed, realization, dimension, domain); value i of a
+// stream is a pure function of those numbers, so realization 7 of a sweep
 // is the same bits on any machine, compiler and thread count, and values can be
 // drawn in any order. No std::*_distribution is used anywhere in freqmc (their
 // output is implementation-defined).
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+
+#include "freqmc/core/error.hpp"
 
 namespace freqmc {
 namespace detail {
@@ -55,55 +58,82 @@ inline std::uint64_t multiply_high(std::uint64_t a, std::uint64_t b, std::uint64
 
 }  // namespace detail
 
-/// The random stream named by (seed, realization, dimension). Value `i` is
-/// random access: `bits(i)` depends on nothing but the four numbers. A stream
-/// holds 2^33 64-bit values.
+/// What a stream is for. Streams of different domains never share bits, whatever
+/// their seeds: a random shift drawn for realization r is independent of the pattern
+/// it shifts even when both use the same seed.
+enum class StreamDomain : std::uint8_t {
+  pattern = 0,    ///< point coordinates, permutations, jitter
+  shift = 1,      ///< toroidal (Cranley–Patterson) shifts
+  integrand = 2,  ///< random integrands (coefficients, phases)
+};
+
+/// The random stream named by (seed, realization, dimension, domain). Value `index`
+/// is random access: `bits(index)` depends on nothing but these numbers. Philox's key
+/// is the seed; its 128-bit counter holds the index (40 bits: 2^40 values per
+/// stream), the realization (48 bits), the dimension (32 bits) and the domain (8 bits).
 class RandomStream {
  public:
-  constexpr RandomStream(std::uint64_t seed, std::uint64_t realization,
-                         std::uint32_t dimension = 0) noexcept
-      : seed_(seed), realization_(realization), dimension_(dimension) {}
+  static constexpr std::uint64_t max_realization = (std::uint64_t{1} << 48) - 1;
+  static constexpr std::uint64_t max_index = (std::uint64_t{1} << 40) - 1;
 
-  /// 64 random bits, value `index` of the stream.
-  std::uint64_t bits(std::uint64_t index) const noexcept {
-    const auto block = detail::philox4x32_10(
-        {static_cast<std::uint32_t>(index >> 1), dimension_,
-         static_cast<std::uint32_t>(realization_), static_cast<std::uint32_t>(realization_ >> 32)},
+  RandomStream(std::uint64_t seed, std::uint64_t realization, std::uint32_t dimension = 0,
+               StreamDomain domain = StreamDomain::pattern)
+      : seed_(seed), realization_(realization), dimension_(dimension), domain_(domain) {
+    if (realization > max_realization) fail_realization(realization);
+  }
+
+  /// 64 random bits, value `index` (≤ max_index) of the stream.
+  std::uint64_t bits(std::uint64_t index) const {
+    FREQMC_ASSERT(index <= max_index);
+    const std::uint64_t block = index >> 1;
+    const auto high = static_cast<std::uint32_t>((realization_ >> 32) & 0xFFFFu) |
+                      static_cast<std::uint32_t>(((block >> 32) & 0x7Fu) << 16) |
+                      (static_cast<std::uint32_t>(domain_) << 24);
+    const auto out = detail::philox4x32_10(
+        {static_cast<std::uint32_t>(block), dimension_, static_cast<std::uint32_t>(realization_), high},
         {static_cast<std::uint32_t>(seed_), static_cast<std::uint32_t>(seed_ >> 32)});
     const std::size_t half = static_cast<std::size_t>(index & 1u) * 2;
-    return (std::uint64_t{block[half]} << 32) | block[half + 1];
+    return (std::uint64_t{out[half]} << 32) | out[half + 1];
   }
 
   /// A double uniform on [0, 1): the top 53 bits of `bits(index)` times 2^-53.
-  double uniform(std::uint64_t index) const noexcept {
+  double uniform(std::uint64_t index) const {
     return static_cast<double>(bits(index) >> 11) * 0x1.0p-53;
   }
 
   std::uint64_t seed() const noexcept { return seed_; }
   std::uint64_t realization() const noexcept { return realization_; }
   std::uint32_t dimension() const noexcept { return dimension_; }
+  StreamDomain domain() const noexcept { return domain_; }
 
  private:
+  [[noreturn]] static void fail_realization(std::uint64_t realization);
+
   std::uint64_t seed_;
   std::uint64_t realization_;
   std::uint32_t dimension_;
+  StreamDomain domain_;
 };
+
+inline void RandomStream::fail_realization(std::uint64_t realization) {
+  detail::fail("realization ", realization, " exceeds the largest a stream can name, 2^48 − 1");
+}
 
 /// Sequential reader of a RandomStream, for algorithms that consume a variable
 /// number of values (rejection). Deterministic: the same stream gives the same
 /// sequence.
 class RandomSequence {
  public:
-  explicit constexpr RandomSequence(RandomStream stream, std::uint64_t first = 0) noexcept
+  explicit RandomSequence(RandomStream stream, std::uint64_t first = 0) noexcept
       : stream_(stream), next_(first) {}
 
-  std::uint64_t bits() noexcept { return stream_.bits(next_++); }
-  double uniform() noexcept { return stream_.uniform(next_++); }
+  std::uint64_t bits() { return stream_.bits(next_++); }
+  double uniform() { return stream_.uniform(next_++); }
 
   /// An integer uniform on [0, n), n ≥ 1, without bias: Lemire's multiply-shift
   /// with rejection (D. Lemire, "Fast random integer generation in an interval",
   /// ACM TOMACS 29(1), 2019).
-  std::uint64_t below(std::uint64_t n) noexcept {
+  std::uint64_t below(std::uint64_t n) {
     const std::uint64_t threshold = (0 - n) % n;  // 2^64 mod n
     for (;;) {
       std::uint64_t low = 0;

@@ -58,6 +58,18 @@ class CompensatedComplexSum {
   CompensatedSum real_, imag_;
 };
 
+namespace detail {
+
+/// Inflates a non-negative bound computed from non-negative terms with at most
+/// `operations` roundings (each within a factor 1 ± u, u = 2^-53, libm's exp, erfc and
+/// hypot within 2u) so that it stays an upper bound: (1 + 2u)^n ≤ 1 + 4nu for nu ≤ 1/4.
+/// The absolute 2^-1000 covers underflow.
+inline double rounded_up(double bound, double operations) noexcept {
+  return bound * (1.0 + 4.0 * (operations + 8.0) * 0x1.0p-53) + 0x1.0p-1000;
+}
+
+}  // namespace detail
+
 /// Compensated sum of x[0..n).
 inline double compensated_sum(const double* x, std::size_t n) noexcept {
   CompensatedSum s;

@@ -10,6 +10,7 @@
 #include "freqmc/core/frequency.hpp"
 #include "freqmc/core/phase.hpp"
 #include "freqmc/core/pattern.hpp"
+#include "freqmc/core/summation.hpp"
 
 namespace freqmc {
 namespace detail {
@@ -54,10 +55,6 @@ double box_complement_bound(const double (&inner)[Dim], const double (&outer)[Di
   }
   return bound;
 }
-
-/// Inflates a bound computed in floating point by far more than its rounding error
-/// (a few dozen operations, each within 2^-53), so that the result stays an upper bound.
-inline double rounded_up(double bound) noexcept { return bound * (1.0 + 0x1.0p-40) + 0x1.0p-1000; }
 
 }  // namespace detail
 }  // namespace freqmc

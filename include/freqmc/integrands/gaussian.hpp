@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -76,21 +77,25 @@ class Gaussian {
   /// ≥ Σ_{‖k‖∞>K} |f̂(k)|, rigorous.
   double tail_bound(std::int64_t K) const {
     double inner[Dim], outer[Dim];
+    double operations = 0.0;  // the longest chain of roundings, for rounded_up
     for (int j = 0; j < Dim; ++j) {
       const double b = decay_[j];
       double s = 1.0;
-      for (std::int64_t n = 1; n <= K; ++n) {
+      std::int64_t n = 1;
+      for (; n <= K; ++n) {
         const double term = std::exp(-b * static_cast<double>(n) * static_cast<double>(n));
         if (term < 1e-300) break;
         s += 2.0 * term;
       }
+      operations = std::max(operations, static_cast<double>(n) + 4.0);
       inner[j] = s;
       // Σ_{|n|>K} e^{−bn²} ≤ 2(e^{−b(K+1)²} + ∫_{K+1}^∞ e^{−bt²} dt): the first term
       // exactly, the rest under the decreasing integrand.
       const double first = static_cast<double>(K) + 1.0;
       outer[j] = 2.0 * std::exp(-b * first * first) + std::sqrt(detail::pi / b) * std::erfc(std::sqrt(b) * first);
     }
-    return detail::rounded_up(integral_ * detail::box_complement_bound<Dim>(inner, outer));
+    return detail::rounded_up(integral_ * detail::box_complement_bound<Dim>(inner, outer),
+                              operations + 2.0 * Dim + 8.0);
   }
 
   const Point<Dim>& center() const noexcept { return center_; }

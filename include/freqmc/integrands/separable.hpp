@@ -55,7 +55,9 @@ class Separable {
           ((inner[j] = inner_l1(f, K), outer[j] = f.tail_bound(K), ++j), ...);
         },
         factors_);
-    return detail::rounded_up(detail::box_complement_bound<dimension>(inner, outer));
+    // Each inner sum adds 2K + 1 moduli; the expansion has 2^Dim products of Dim factors.
+    return detail::rounded_up(detail::box_complement_bound<dimension>(inner, outer),
+                              2.0 * static_cast<double>(K) + 2.0 + (1u << dimension) + dimension);
   }
 
   const std::tuple<Factors...>& factors() const noexcept { return factors_; }

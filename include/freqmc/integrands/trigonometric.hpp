@@ -88,10 +88,12 @@ class TrigonometricPolynomial {
     return flipped ? std::conj(it->coefficient) : it->coefficient;
   }
 
-  /// Σ_{‖k‖∞>K} |f̂(k)|, exact up to rounding (rounded up); 0 once K ≥ band().
+  /// Σ_{‖k‖∞>K} |f̂(k)|, rounded up (moduli within 2u, a compensated sum); exactly 0
+  /// once K ≥ band().
   double tail_bound(std::int64_t K) const {
     const auto it = std::upper_bound(by_norm_.begin(), by_norm_.end(), std::pair<std::int64_t, double>(K, HUGE_VAL));
-    return detail::rounded_up(suffix_[static_cast<std::size_t>(it - by_norm_.begin())]);
+    const double tail = suffix_[static_cast<std::size_t>(it - by_norm_.begin())];
+    return tail == 0.0 ? 0.0 : detail::rounded_up(tail, 4);
   }
 
   /// The largest ‖k‖∞ among the terms (0 for a constant).
@@ -101,11 +103,11 @@ class TrigonometricPolynomial {
   const std::vector<Term>& terms() const noexcept { return terms_; }
 
   /// Every k ≠ 0 with ‖k‖∞ ≤ band gets a coefficient with uniform random modulus
-  /// and phase (stream (seed, 0, 0)), scaled so that Σ_{k≠0} |f̂(k)| = 1 (hence
+  /// and phase (stream (seed, 0, 0) of the integrand domain), scaled so that Σ_{k≠0} |f̂(k)| = 1 (hence
   /// |f − mean| ≤ 1).
   static TrigonometricPolynomial random(std::int64_t band, std::uint64_t seed, double mean = 0.0) {
     if (band < 1) detail::fail("a random trigonometric polynomial needs band ≥ 1; band = ", band);
-    RandomSequence rng(RandomStream(seed, 0, 0));
+    RandomSequence rng(RandomStream(seed, 0, 0, StreamDomain::integrand));
     std::vector<Term> terms;
     double total = 0.0;
     for_each_half_space_frequency(band, [&](const Frequency<Dim>& k) {
@@ -154,7 +156,8 @@ class TrigonometricPolynomial {
 };
 
 /// A band-limited natural-signal model: |f̂(k)| = amplitude·|k|₂^{−α} for
-/// 0 < |k|₂ ≤ cutoff, with uniform random phases (stream (seed, 0, 0)).
+/// 0 < |k|₂ ≤ cutoff, with uniform random phases (stream (seed, 0, 0) of the
+/// integrand domain).
 /// Its ℓ1 norm Σ|f̂(k)| grows without bound with the cutoff when α ≤ Dim (like
 /// cutoff^{Dim−α}, or log cutoff at α = Dim) and converges when α > Dim: only then
 /// does the unlimited signal have a finite truncation bound.
@@ -164,7 +167,7 @@ TrigonometricPolynomial<Dim> power_law(double alpha, std::int64_t cutoff, std::u
   if (!std::isfinite(alpha) || alpha < 0) detail::fail("power-law exponent α = ", alpha, " must be finite and ≥ 0");
   if (cutoff < 1) detail::fail("power-law cutoff ", cutoff, " must be ≥ 1");
   using Poly = TrigonometricPolynomial<Dim>;
-  RandomSequence rng(RandomStream(seed, 0, 0));
+  RandomSequence rng(RandomStream(seed, 0, 0, StreamDomain::integrand));
   std::vector<typename Poly::Term> terms;
   const double c2 = static_cast<double>(cutoff) * static_cast<double>(cutoff);
   Poly::for_each_half_space_frequency(cutoff, [&](const Frequency<Dim>& k) {

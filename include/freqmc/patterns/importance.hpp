@@ -48,7 +48,9 @@ class LinearDensity {
 
 /// A density constant on each of m equal bins, proportional to the given values
 /// (non-negative, not all zero). Its quantile is exact: bin by cumulative sum, then
-/// linear inside the bin. Bins of value zero are never sampled.
+/// linear inside the bin. Bins of value zero are never sampled. Bin b is the set of
+/// doubles [fl(b/m), fl((b+1)/m)) for both pdf and quantile, so that a sampled point
+/// always gets its own bin's density even where fl(b/m)·m ≠ b.
 class PiecewiseConstantDensity {
  public:
   explicit PiecewiseConstantDensity(std::vector<double> values) : values_(std::move(values)) {
@@ -64,9 +66,15 @@ class PiecewiseConstantDensity {
     if (!(total.value() > 0.0)) detail::fail("a piecewise-constant density needs a positive total");
     scale_ = static_cast<double>(values_.size()) / total.value();
   }
-  double pdf(double x) const noexcept {
-    const auto b = std::min(values_.size() - 1, static_cast<std::size_t>(x * static_cast<double>(values_.size())));
-    return values_[b] * scale_;
+  double pdf(double x) const noexcept { return values_[bin(x)] * scale_; }
+
+  /// The bin b with fl(b/m) ≤ x < fl((b+1)/m).
+  std::size_t bin(double x) const noexcept {
+    const double m = static_cast<double>(values_.size());
+    auto b = std::min(values_.size() - 1, static_cast<std::size_t>(std::max(0.0, x) * m));
+    while (b > 0 && x < edge(b)) --b;
+    while (b + 1 < values_.size() && x >= edge(b + 1)) ++b;
+    return b;
   }
   double quantile(double u) const noexcept {
     const double target = u * cumulative_.back();
@@ -78,10 +86,15 @@ class PiecewiseConstantDensity {
     const double inside = std::clamp((target - cumulative_[b]) / values_[b], 0.0, 1.0);
     const double x = (static_cast<double>(b) + inside) / m;
     // Stay inside bin b (and below 1) whatever the rounding.
-    return std::clamp(x, static_cast<double>(b) / m, std::nextafter((static_cast<double>(b) + 1.0) / m, 0.0));
+    return std::clamp(x, edge(b), std::nextafter(edge(b + 1), 0.0));
   }
 
  private:
+  /// fl(b/m), the first double of bin b (1 for b = m).
+  double edge(std::size_t b) const noexcept {
+    return static_cast<double>(b) / static_cast<double>(values_.size());
+  }
+
   std::vector<double> values_;
   std::vector<double> cumulative_;
   double scale_ = 1.0;

@@ -33,7 +33,8 @@ SamplingPattern<Dim> cranley_patterson(const SamplingPattern<Dim>& pattern, cons
 }
 
 /// A generator shifted by a fresh uniform u per realization: u_j is value 0 of the
-/// stream (seed, realization, j).
+/// stream (seed, realization, j) of the shift domain, independent of every pattern
+/// stream whatever the seeds.
 template <class Generator>
 struct CranleyPatterson {
   static constexpr int dimension = Generator::dimension;
@@ -44,7 +45,7 @@ struct CranleyPatterson {
 
   Point<dimension> shift(std::uint64_t realization) const {
     Point<dimension> u;
-    for (int j = 0; j < dimension; ++j) u[j] = RandomStream(seed, realization, static_cast<std::uint32_t>(j)).uniform(0);
+    for (int j = 0; j < dimension; ++j) u[j] = RandomStream(seed, realization, static_cast<std::uint32_t>(j), StreamDomain::shift).uniform(0);
     return u;
   }
   SamplingPattern<dimension> operator()(std::size_t N, std::uint64_t realization = 0) const {

@@ -21,7 +21,11 @@ SamplingPattern<Dim> regular(std::size_t n, double offset = 0.0) {
   if (n == 0) detail::fail("a regular grid needs n > 0 points per axis");
   if (!(offset >= 0.0 && offset < 1.0)) detail::fail("regular grid offset ", offset, " must lie in [0, 1)");
   std::size_t count = 1;
-  for (int j = 0; j < Dim; ++j) count *= n;
+  for (int j = 0; j < Dim; ++j) {
+    if (count > static_cast<std::size_t>(Eigen::NumTraits<Eigen::Index>::highest()) / n)
+      detail::fail("a regular grid of ", n, "^", Dim, " points is too large");
+    count *= n;
+  }
   PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(count));
   for (std::size_t i = 0; i < count; ++i) {
     std::size_t rest = i;

@@ -14,14 +14,17 @@
 // with M ≈ √K, turning a run of frequencies into the same 2-factor product.
 //
 // Accuracy (DESIGN §4): the tables come from exact phase reduction (core/phase.hpp)
-// every kAnchorInterval rows and a rotation recurrence in between (drift below
-// 16 steps × 3u); each matrix product runs over kChunk = 256 points, and chunks
-// are added by compensated summation, so the error does not grow with N:
-//   |Ŝ_computed(k) − Ŝ(k)| ≲ (2^{Dim/2}·256 + 50)·u · Σ_i |w_i|,  u = 2^-53,
-// about 4·10^-14 Σ|w_i| in 2-D in the worst case and ~10^-16 in practice. The
-// points are cut into a fixed number of segments (a function of the sizes only),
-// each summed alone and then merged in order, so results are bit-identical with
-// and without OpenMP and for any thread count.
+// every A rows and a rotation recurrence in between (drift at most a = 5(A − 1) + 2
+// units u = 2^-53 per entry); each matrix product runs over B points, and chunks are
+// added by compensated summation, so the error does not grow with N. With F table
+// factors (F = 2 in 1-D, Dim otherwise) the worst case is
+//   |Ŝ_computed(k) − Ŝ(k)| ≤ 2^{F/2}·(B + F·a)·u · Σ_i |w_i| (+ a few u),
+// 9.1·10^-14 with A = 16, B = 256 (1-D, 2-D) and 7.5·10^-14 with A = 8, B = 128
+// (3-D): below kDirectAccuracy = 1e-13·Σ|w_i| (measured: ~10^-17·Σ|w_i|). Beyond
+// 3-D the bound grows like 2^{Dim/2}. The points are cut into a fixed number of
+// segments (a function of the sizes only), each summed alone and then merged in
+// order, so results are bit-identical with and without OpenMP and for any thread
+// count.
 #pragma once
 
 #include <Eigen/Core>
@@ -32,6 +35,7 @@
 #include <complex>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <vector>
 
 #include "freqmc/core/concepts.hpp"
@@ -44,8 +48,9 @@
 namespace freqmc {
 namespace detail {
 
-inline constexpr std::size_t kChunk = 256;          // points per matrix product
-inline constexpr std::int64_t kAnchorInterval = 16;  // table rows between exact anchors
+inline constexpr double kDirectAccuracy = 1e-13;  // |Ŝ error| / Σ|w_i|, Dim ≤ 3 (tested)
+inline constexpr std::size_t kChunk = 256;        // B for Dim ≤ 2 and for frequency lists
+inline constexpr std::int64_t kAnchorInterval = 16;  // A for Dim ≤ 2
 inline constexpr std::size_t kMaxSegments = 16;      // fixed reduction tree, see above
 inline constexpr std::size_t kAccumulatorBudget = std::size_t{256} << 20;  // bytes
 
@@ -53,9 +58,11 @@ using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 
 /// Rows [0, count) of `table` get cos(2π·step·k·x_i), rows [count, 2·count) get
 /// sin(2π·step·k·x_i), for k = 0 … count−1 and i < b; each row is `stride` long.
-/// `rc`, `rs` are scratch of b doubles.
+/// Every `anchor`-th row is exact, the others rotate the previous one. `rc`, `rs` are
+/// scratch of b doubles.
 inline void trig_table(const double* x, std::size_t b, std::int64_t step, std::int64_t count,
-                       double* table, std::size_t stride, double* rc, double* rs) noexcept {
+                       double* table, std::size_t stride, double* rc, double* rs,
+                       std::int64_t anchor = kAnchorInterval) noexcept {
   double* const cos_rows = table;
   double* const sin_rows = table + static_cast<std::size_t>(count) * stride;
   const double one_step = static_cast<double>(step);
@@ -63,7 +70,7 @@ inline void trig_table(const double* x, std::size_t b, std::int64_t step, std::i
   for (std::int64_t k = 0; k < count; ++k) {
     double* const ck = cos_rows + static_cast<std::size_t>(k) * stride;
     double* const sk = sin_rows + static_cast<std::size_t>(k) * stride;
-    if (k % kAnchorInterval == 0) {
+    if (k % anchor == 0) {
       const double kk = static_cast<double>(step * k);  // exact: |step·k| < 2^53
       for (std::size_t i = 0; i < b; ++i) sincos_turn(phase(kk, x[i]), sk[i], ck[i]);
     } else {
@@ -109,6 +116,8 @@ class CompensatedArray {
 template <int Dim>
 struct GridFactors {
   static constexpr int kFactors = Dim == 1 ? 2 : Dim;
+  static constexpr std::size_t chunk = Dim >= 3 ? 128 : kChunk;             // B
+  static constexpr std::int64_t anchor = Dim >= 3 ? 8 : kAnchorInterval;  // A
   std::array<int, kFactors> axis{};
   std::array<std::int64_t, kFactors> step{}, count{};
 
@@ -146,7 +155,7 @@ template <int Dim, class View>
 void accumulate_grid_products(const View& pattern, const GridFactors<Dim>& g, std::size_t first,
                               std::size_t last, CompensatedArray& acc) {
   constexpr int F = GridFactors<Dim>::kFactors;
-  const std::size_t n = pattern.size(), B = kChunk;
+  const std::size_t n = pattern.size(), B = GridFactors<Dim>::chunk;
   std::vector<double> x(static_cast<std::size_t>(Dim) * B), w(B), scale(B), rc(B), rs(B);
   std::array<std::vector<double>, F> table;
   for (int f = 0; f < F; ++f) table[f].resize(static_cast<std::size_t>(2 * g.count[f]) * B);
@@ -163,7 +172,7 @@ void accumulate_grid_products(const View& pattern, const GridFactors<Dim>& g, st
     for (std::size_t i = 0; i < b; ++i) w[i] = pattern.weight(begin + i);
     for (int f = 0; f < F; ++f)
       trig_table(&x[static_cast<std::size_t>(g.axis[f]) * B], b, g.step[f], g.count[f], table[f].data(), B,
-                 rc.data(), rs.data());
+                 rc.data(), rs.data(), GridFactors<Dim>::anchor);
 
     const Table row_table(table[0].data(), rows, depth, Eigen::OuterStride<>(static_cast<Eigen::Index>(B)));
     const Table col_table(table[1].data(), cols, depth, Eigen::OuterStride<>(static_cast<Eigen::Index>(B)));
@@ -189,22 +198,31 @@ void accumulate_grid_products(const View& pattern, const GridFactors<Dim>& g, st
 /// All real products P for the whole pattern, summed in a fixed order.
 template <int Dim, class View>
 CompensatedArray grid_products(const View& pattern, const GridFactors<Dim>& g) {
-  const std::size_t chunks = (pattern.size() + kChunk - 1) / kChunk;
+  const std::size_t chunks = (pattern.size() + GridFactors<Dim>::chunk - 1) / GridFactors<Dim>::chunk;
   const std::size_t bytes = 2 * sizeof(double) * g.total();
   const std::size_t segments =
       std::max<std::size_t>(1, std::min({kMaxSegments, chunks, kAccumulatorBudget / bytes}));
   check_allocation(g.total(), 2 * sizeof(double) * (segments + 1), "the direct evaluator's accumulators");
 
-  std::vector<CompensatedArray> partial(segments);
+  std::vector<CompensatedArray> partial(segments, CompensatedArray(g.total()));
+  // An exception must not leave an OpenMP region: the first one is kept and rethrown.
+  std::exception_ptr error;
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(dynamic, 1)
 #endif
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(segments); ++s) {
     const auto seg = static_cast<std::size_t>(s);
-    partial[seg] = CompensatedArray(g.total());
-    accumulate_grid_products<Dim>(pattern, g, seg * chunks / segments, (seg + 1) * chunks / segments,
-                                  partial[seg]);
+    try {
+      accumulate_grid_products<Dim>(pattern, g, seg * chunks / segments, (seg + 1) * chunks / segments,
+                                    partial[seg]);
+    } catch (...) {
+#if defined(_OPENMP)
+#pragma omp critical(freqmc_direct_error)
+#endif
+      if (!error) error = std::current_exception();
+    }
   }
+  if (error) std::rethrow_exception(error);
   for (std::size_t s = 1; s < segments; ++s) partial[0].merge(partial[s]);
   return std::move(partial[0]);
 }
@@ -257,43 +275,68 @@ void assemble_grid_spectrum(const CompensatedArray& P, const GridFactors<Dim>& g
   }
 }
 
-/// The pattern as contiguous arrays: Dim axes of N coordinates, then N weights.
-template <int Dim, class View>
-std::vector<double> gather_by_axis(const View& pattern) {
-  const std::size_t n = pattern.size();
-  std::vector<double> data(static_cast<std::size_t>(Dim + 1) * n);
-  for (int j = 0; j < Dim; ++j)
-    for (std::size_t i = 0; i < n; ++i) data[static_cast<std::size_t>(j) * n + i] = pattern.coordinate(j, i);
-  for (std::size_t i = 0; i < n; ++i) data[static_cast<std::size_t>(Dim) * n + i] = pattern.weight(i);
-  return data;
-}
-
-/// Ŝ(ω) = Σ_i w_i e^{−2πi ω·x_i} at one real frequency ω, from gathered arrays.
+/// The pattern as Dim contiguous coordinate arrays and a weight array (null: uniform),
+/// read in place when the pattern is stored by axis, gathered otherwise.
 template <int Dim>
-std::complex<double> spectrum_at(const double* omega, const double* data, std::size_t n) {
+class AxisArrays {
+ public:
+  template <class View>
+  explicit AxisArrays(const View& pattern)
+      : n_(pattern.size()), uniform_(pattern.weight(0)), weights_(pattern.weight_data()) {
+    const auto& points = pattern.points();
+    if (points.innerStride() == 1) {
+      for (int j = 0; j < Dim; ++j) axis_[j] = points.data() + j * points.outerStride();
+    } else {
+      check_allocation(n_, Dim * sizeof(double), "a by-axis copy of the pattern");
+      copy_.resize(static_cast<std::size_t>(Dim) * n_);
+      for (int j = 0; j < Dim; ++j) {
+        for (std::size_t i = 0; i < n_; ++i) copy_[static_cast<std::size_t>(j) * n_ + i] = pattern.coordinate(j, i);
+        axis_[j] = copy_.data() + static_cast<std::size_t>(j) * n_;
+      }
+    }
+  }
+  std::size_t size() const noexcept { return n_; }
+  const double* axis(int j) const noexcept { return axis_[j]; }
+  /// The weights, or null when every weight is `uniform_weight()`.
+  const double* weights() const noexcept { return weights_; }
+  double uniform_weight() const noexcept { return uniform_; }
+
+ private:
+  std::size_t n_;
+  double uniform_;
+  const double* weights_ = nullptr;
+  std::array<const double*, Dim> axis_{};
+  std::vector<double> copy_;
+};
+
+/// Ŝ(ω) = Σ_i w_i e^{−2πi ω·x_i} at one real frequency ω.
+template <int Dim>
+std::complex<double> spectrum_at(const double* omega, const AxisArrays<Dim>& pattern) {
   constexpr std::size_t kLanes = 8;
-  const double* const weights = data + static_cast<std::size_t>(Dim) * n;
+  const std::size_t n = pattern.size();
+  const double* const weights = pattern.weights();
   CompensatedSum re, im;
-  double t[kChunk], s[kChunk], c[kChunk];
+  double t[kChunk], s[kChunk], c[kChunk], w[kChunk];
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
     const std::size_t b = std::min(kChunk, n - begin);
     for (std::size_t i = 0; i < b; ++i) {
       double x[Dim];
-      for (int j = 0; j < Dim; ++j) x[j] = data[static_cast<std::size_t>(j) * n + begin + i];
+      for (int j = 0; j < Dim; ++j) x[j] = pattern.axis(j)[begin + i];
       t[i] = phase<Dim>(omega, x);
     }
     for (std::size_t i = 0; i < b; ++i) sincos_turn(t[i], s[i], c[i]);
+    for (std::size_t i = 0; i < b; ++i) w[i] = weights != nullptr ? weights[begin + i] : pattern.uniform_weight();
     // Fixed lanes: the same order whatever the compiler vectorizes.
     double lane_re[kLanes] = {}, lane_im[kLanes] = {};
     std::size_t i = 0;
     for (; i + kLanes <= b; i += kLanes)
       for (std::size_t l = 0; l < kLanes; ++l) {
-        lane_re[l] += weights[begin + i + l] * c[i + l];
-        lane_im[l] -= weights[begin + i + l] * s[i + l];
+        lane_re[l] += w[i + l] * c[i + l];
+        lane_im[l] -= w[i + l] * s[i + l];
       }
     for (; i < b; ++i) {
-      lane_re[0] += weights[begin + i] * c[i];
-      lane_im[0] -= weights[begin + i] * s[i];
+      lane_re[0] += w[i] * c[i];
+      lane_im[0] -= w[i] * s[i];
     }
     for (std::size_t l = 0; l < kLanes; ++l) {
       re.add(lane_re[l]);
@@ -322,7 +365,7 @@ template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 Eigen::VectorXcd direct_spectrum(const Pattern& pattern, const FrequencyList<Dim>& frequencies) {
   detail::require_pattern<Pattern>();
   const auto view = detail::as_view(pattern);
-  const std::vector<double> data = detail::gather_by_axis<Dim>(view);
+  const detail::AxisArrays<Dim> arrays(view);
   Eigen::VectorXcd out(static_cast<Eigen::Index>(frequencies.size()));
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
@@ -330,14 +373,15 @@ Eigen::VectorXcd direct_spectrum(const Pattern& pattern, const FrequencyList<Dim
   for (std::ptrdiff_t m = 0; m < static_cast<std::ptrdiff_t>(frequencies.size()); ++m) {
     double omega[Dim];
     for (int j = 0; j < Dim; ++j) omega[j] = frequencies.component(j, static_cast<std::size_t>(m));
-    out[m] = detail::spectrum_at<Dim>(omega, data.data(), view.size());
+    out[m] = detail::spectrum_at<Dim>(omega, arrays);
   }
   return out;
 }
 
 /// Ŝ(k) at one integer frequency.
 template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
-std::complex<double> direct_spectrum(const Pattern& pattern, const Frequency<Dim>& k) {
+std::complex<double> direct_spectrum(const Pattern& pattern,
+                                     const Frequency<std::decay_t<Pattern>::dimension>& k) {
   return direct_spectrum(pattern, FrequencyList<Dim>(std::vector<Frequency<Dim>>{k}))[0];
 }
 
