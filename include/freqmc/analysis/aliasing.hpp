@@ -117,14 +117,15 @@ AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& patter
       worst.add(std::abs(fk) * std::abs(sk));
     }
   }
-  CompensatedSum running;
+  CompensatedSum running, aliasing;  // the k ≠ 0 part apart: no cancellation against the DC term
   result.partial_sums.resize(shells.size());
   for (std::size_t m = 0; m < shells.size(); ++m) {
     running.merge(shells[m]);
+    if (m > 0) aliasing.merge(shells[m]);
     result.partial_sums[m] = running.value();
   }
   result.value = result.partial_sums.back();
-  result.aliasing = result.value - result.dc_term;
+  result.aliasing = aliasing.value();
   result.worst_case = worst.value();
   const auto view = detail::as_view(pattern);
   CompensatedSum mass;
