@@ -44,18 +44,17 @@ if(FREQMC_INSTALL)
   install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/freqmc")
 endif()
 
-# Flags for what this project compiles itself (consumers choose their own).
-if(PROJECT_IS_TOP_LEVEL)
-  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-  endif()
-  add_library(freqmc_project_options INTERFACE)
-  target_compile_options(freqmc_project_options INTERFACE
-    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wno-psabi>)
-  if(FREQMC_OPENMP)
-    find_package(OpenMP REQUIRED)
-    target_link_libraries(freqmc_project_options INTERFACE OpenMP::OpenMP_CXX)
-  endif()
+# Flags for what this project compiles itself: tests, examples, benchmarks
+# (consumers of freqmc::freqmc choose their own).
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_library(freqmc_project_options INTERFACE)
+target_compile_options(freqmc_project_options INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wno-psabi>)
+if(FREQMC_OPENMP)
+  find_package(OpenMP REQUIRED)
+  target_link_libraries(freqmc_project_options INTERFACE OpenMP::OpenMP_CXX)
 endif()
 
 if(FREQMC_BUILD_TESTS)
