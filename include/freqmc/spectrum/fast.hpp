@@ -1,0 +1,483 @@
+// SPDX-License-Identifier: MIT
+// freqmc/spectrum/fast.hpp — the fast evaluator: a type-1 non-uniform FFT of a
+// weighted-Dirac pattern, Ŝ(k) = Σ_i w_i e^{−2πi k·x_i} on a FrequencyGrid, to a
+// requested accuracy
+//   |Ŝ_fast(k) − Ŝ(k)| ≤ tol · Σ_i |w_i|  for every k,  tol ∈ [1e-14, 1e-2].
+//
+// 1. Spread: b[m] = Σ_i w_i Π_j φ(n x_ij − m_j) on a fine grid of n = σ(2K+1)+ cells per
+//    axis, in the torus' own period-1 coordinates (grid position t = x·n, split exactly
+//    by an fma: no radians, no lost digits). φ is the kernel of spectrum/kernel.hpp,
+//    evaluated by fitted polynomials across its W taps in SIMD; W is a template
+//    parameter of the spreading loop.
+// 2. FFT: one real-to-complex transform (the weights are real: half the work of the
+//    complex transforms general NUFFT libraries run), planned once per size.
+// 3. Deconvolve: Ŝ(k) = B(k) / Π_j φ̂(k_j/n); negative k_0 from Ŝ(−k) = conj Ŝ(k).
+//
+// Points are bucket-sorted by their row along the last axis, and spread slab by slab
+// into private buffers that are then added in slab order. The slabs are a function
+// of the sizes only, so the result is the same for any number of OpenMP threads.
+//
+// The plan (FastSpectrum) chooses W and σ from the tolerance and the expected number
+// of points (kernel.hpp's error model and cost model) and is reused across patterns
+// and threads: making it computes the deconvolution factors and the FFT plan once.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "freqmc/core/concepts.hpp"
+#include "freqmc/core/error.hpp"
+#include "freqmc/core/frequency.hpp"
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/spectrum/fftw.hpp"
+#include "freqmc/spectrum/kernel.hpp"
+#include "freqmc/spectrum/kernel_table.hpp"
+
+namespace freqmc {
+namespace detail {
+
+/// What a fast plan needs: kernel, fine grid size per axis, a-priori error bound.
+struct SpreadParameters {
+  SpreadKernel kernel;
+  double upsampling = 2.0;   // σ
+  std::int64_t fine = 0;     // cells per axis, n ≥ σ(2K+1)
+  double error_bound = 1.0;  // ≥ |Ŝ_fast − Ŝ| / Σ|w_i| (a priori, from kernel_table.hpp)
+  double cost = 0.0;         // the cost model's estimate, in nanoseconds
+};
+
+/// The cost model (nanoseconds), fitted to timings of N = 10^6 points at every
+/// tabulated σ (1-D 10^5 modes, 2-D 512², 3-D 64³; an AVX-512 Xeon, -O3 -march=native,
+/// one thread): per point, sorting and taps; per Horner step across 4 taps; per kernel
+/// row touched (a cache-bound cost: 1 ns in 2-D, 2.5 ns in 3-D's larger buffers); per
+/// 4 taps of a row; FFTW's r2c per cell per log2(cells).
+struct SpreadCosts {
+  double per_point = 15.0, polynomial_step = 0.1, row[3] = {0.0, 1.0, 2.5}, row_quad = 0.25,
+         fft_cell_log = 0.3;
+};
+
+/// The polynomial degree used for width W.
+inline int kernel_degree(int width) noexcept { return width + 3; }
+
+/// The error bound of width W at upsampling table entry s in `dim` dimensions: per axis
+/// the kernel's r_max (kernel_table.hpp) plus what the polynomial fit adds, at most
+/// W·(fit error)/φ̂(ξ_max) relative to the spectrum; (1 + per axis)^dim − 1 in all.
+inline double kernel_error_bound(std::size_t s, int W, int dim) {
+  const SpreadKernel kernel = es_kernel(W, kUpsampling[s]);
+  const KernelPolynomials poly(kernel, (W + 3) / 4 * 4, kernel_degree(W));
+  // fit_error samples s on 513 points; the fit is smooth between them but for the edge
+  // taps, hence the factor 2.
+  const double fit = 2.0 * W * poly.fit_error(kernel) / KernelTransform(kernel)(0.5 / kUpsampling[s]);
+  return std::pow(1.0 + kKernelError[s][W - kMinWidth] + fit, dim) - 1.0;
+}
+
+/// The parameters for a grid ‖k‖∞ ≤ K in `dim` dimensions, N points, tolerance `tol`
+/// (relative to Σ|w_i|): for each tabulated σ the least width whose bound is ≤ tol,
+/// then the cheapest of those by the cost model. Returns an error_bound above tol
+/// when no width reaches it.
+inline SpreadParameters choose_spread_parameters(int dim, std::int64_t K, std::size_t N, double tol,
+                                                 double only_sigma = 0.0, const SpreadCosts& costs = {}) {
+  SpreadParameters best, closest;
+  best.cost = HUGE_VAL;
+  for (std::size_t s = 0; s < std::size(kUpsampling); ++s) {
+    const double sigma = kUpsampling[s];
+    if (only_sigma != 0.0 && sigma != only_sigma) continue;
+    const std::int64_t n = smooth_size(std::max<std::int64_t>(
+        static_cast<std::int64_t>(std::ceil(sigma * static_cast<double>(2 * K + 1))), 2 * kMaxWidth));
+    for (int W = kMinWidth; W <= kMaxWidth; ++W) {
+      // The table alone is a lower bound of the total: skip widths it already rules out.
+      if (std::pow(1.0 + kKernelError[s][W - kMinWidth], dim) - 1.0 > tol && W < kMaxWidth) continue;
+      const double bound = kernel_error_bound(s, W, dim);
+      if (closest.fine == 0 || bound < closest.error_bound) closest = {es_kernel(W, sigma), sigma, n, bound, 0.0};
+      if (bound > tol) continue;
+      const double quads = static_cast<double>((W + 3) / 4);  // SIMD groups of 4 taps
+      const double rows = std::pow(static_cast<double>(W), dim - 1);
+      const double cells = std::pow(static_cast<double>(n), dim);
+      const double cost =
+          static_cast<double>(N) * (costs.per_point + dim * (W + 3.0) * quads * costs.polynomial_step +
+                                    rows * (costs.row[dim - 1] + quads * costs.row_quad)) +
+          costs.fft_cell_log * cells * std::log2(cells);
+      if (cost < best.cost) best = {es_kernel(W, sigma), sigma, n, bound, cost};
+      break;  // wider kernels at this σ only cost more
+    }
+  }
+  return best.fine != 0 ? best : closest;
+}
+
+/// The pattern sorted by bucket (a block of rows along the last axis): one record of
+/// Dim coordinates and the weight per point, so that sorting writes one stream per
+/// bucket.
+template <int Dim>
+struct SortedPoints {
+  static constexpr int kRecord = Dim + 1;
+  std::vector<double> records;            // N × (Dim + 1)
+  std::vector<std::uint32_t> bucket;      // scratch: each point's bucket
+  std::vector<std::size_t> bucket_start;  // points of bucket b: [bucket_start[b], bucket_start[b+1])
+  double x(int axis, std::size_t i) const noexcept { return records[i * kRecord + static_cast<std::size_t>(axis)]; }
+  double w(std::size_t i) const noexcept { return records[i * kRecord + Dim]; }
+};
+
+/// Leftmost tap l = ⌈t − W/2⌉ of a point at grid position t = p + e (p = fl(x·n),
+/// e = fma(x, n, −p) exact), and its in-cell offset s = l + W/2 − t ∈ [0, 1].
+struct Tap {
+  std::int64_t left;
+  double offset;
+};
+inline Tap leftmost_tap(double x, double n, double half_width) noexcept {
+  const double p = x * n;
+  const double e = std::fma(x, n, -p);
+  const double l = std::ceil(p - half_width);
+  return {static_cast<std::int64_t>(l), ((l + half_width) - p) - e};
+}
+
+/// The layout of the fine grid and of the slab buffers.
+template <int Dim>
+struct SpreadLayout {
+  std::int64_t n = 0;            // cells per axis
+  int width = 0, lanes = 0;      // W and the SIMD width it is padded to
+  std::int64_t halo = 0;         // H: padded coordinate = l + H on the axes < Dim − 1
+  std::int64_t padded = 0;       // n + 2H + lanes: the padded extent of those axes
+  std::int64_t groups = 0, buckets = 0, slabs = 0;
+  /// A bucket is `rows_per_bucket` rows of the last axis (a row group) and, in 3-D,
+  /// `rows_per_sub_bucket` rows of axis 1 within them: the part of the slab buffer its
+  /// points touch stays in a few hundred kilobytes.
+  static constexpr std::int64_t rows_per_bucket = Dim == 1 ? 512 : Dim == 2 ? 8 : 1;
+  static constexpr std::int64_t rows_per_sub_bucket = 16;
+  std::int64_t sub_buckets = 1;  // buckets per row group
+
+  SpreadLayout(std::int64_t n_, int width_, int lanes_) : n(n_), width(width_), lanes(lanes_) {
+    halo = width / 2 + 1;
+    padded = n + 2 * halo + lanes;
+    groups = (n + rows_per_bucket - 1) / rows_per_bucket;
+    if constexpr (Dim == 3) sub_buckets = (padded + rows_per_sub_bucket - 1) / rows_per_sub_bucket;
+    buckets = groups * sub_buckets;
+    // A fixed number of slabs (a function of the sizes only), each of whole row groups.
+    slabs = std::max<std::int64_t>(1, std::min<std::int64_t>({16, groups, n / (4 * (width + 4))}));
+  }
+  std::int64_t slab_first_bucket(std::int64_t s) const noexcept { return s * groups / slabs * sub_buckets; }
+  /// The bucket of a point from its (wrapped) last-axis row and, in 3-D, its padded axis-1 row.
+  std::int64_t bucket_of(std::int64_t row, std::int64_t padded_row1) const noexcept {
+    return row / rows_per_bucket * sub_buckets + (Dim == 3 ? padded_row1 / rows_per_sub_bucket : 0);
+  }
+  /// The row of the last axis where a point's taps start: its leftmost tap l ∈
+  /// [−W/2, n] wrapped into [0, n).
+  std::int64_t wrap_row(std::int64_t l) const noexcept { return l < 0 ? l + n : l >= n ? l - n : l; }
+  std::int64_t bucket_row(std::int64_t b) const noexcept { return std::min(n, b / sub_buckets * rows_per_bucket); }
+  /// Cells of one row of the last axis in a slab buffer (the other axes, padded).
+  std::int64_t row_cells() const noexcept {
+    std::int64_t c = 1;
+    for (int j = 0; j + 1 < Dim; ++j) c *= padded;
+    return Dim == 1 ? 1 : c;
+  }
+  /// Rows a slab buffer holds: its own, plus the W − 1 its last points reach
+  /// (plus `lanes` in 1-D, where the rows are the SIMD axis).
+  std::int64_t slab_rows(std::int64_t s) const noexcept {
+    return bucket_row(slab_first_bucket(s + 1)) - bucket_row(slab_first_bucket(s)) + width + (Dim == 1 ? lanes : 0);
+  }
+};
+
+/// Counting sort of the pattern into `out` (whose vectors are reused across calls).
+template <int Dim, class View>
+void sort_by_bucket(const View& pattern, const SpreadLayout<Dim>& layout, SortedPoints<Dim>& out) {
+  const std::size_t N = pattern.size();
+  const double n = static_cast<double>(layout.n), half = 0.5 * layout.width;
+  out.bucket.resize(N);
+  out.bucket_start.assign(static_cast<std::size_t>(layout.buckets) + 1, 0);
+  for (std::size_t i = 0; i < N; ++i) {
+    const Tap t = leftmost_tap(pattern.coordinate(Dim - 1, i), n, half);
+    std::int64_t row1 = 0;
+    if constexpr (Dim == 3) row1 = leftmost_tap(pattern.coordinate(1, i), n, half).left + layout.halo;
+    out.bucket[i] = static_cast<std::uint32_t>(layout.bucket_of(layout.wrap_row(t.left), row1));
+    ++out.bucket_start[out.bucket[i] + 1];
+  }
+  for (std::size_t b = 1; b < out.bucket_start.size(); ++b) out.bucket_start[b] += out.bucket_start[b - 1];
+  out.records.resize(N * SortedPoints<Dim>::kRecord);
+  std::vector<std::size_t> next(out.bucket_start.begin(), out.bucket_start.end() - 1);
+  double* const records = out.records.data();
+  for (std::size_t i = 0; i < N; ++i) {
+    double* const r = records + next[out.bucket[i]]++ * SortedPoints<Dim>::kRecord;
+    for (int j = 0; j < Dim; ++j) r[j] = pattern.coordinate(j, i);
+    r[Dim] = pattern.weight(i);
+  }
+}
+
+/// Spreads the points of buckets [first, last) into the slab buffer whose row 0 is
+/// row `row0` of the last axis. W taps per axis, padded to Lanes (zero taps).
+/// Kernel values are computed for batches of kBatch points at once, so that the
+/// Horner chains of different points overlap instead of waiting on each other.
+template <int Dim, int W, int Lanes>
+void spread_slab(const SortedPoints<Dim>& pts, std::size_t first, std::size_t last, std::int64_t row0,
+                 const SpreadLayout<Dim>& layout, const KernelPolynomials& poly, double* buffer) {
+  using Taps = Eigen::Array<double, Lanes, 1>;
+  constexpr int kBatch = 8;
+  const double n = static_cast<double>(layout.n), half = 0.5 * W;
+  const int degree = poly.degree;
+  const double* const c = poly.coefficients.data();
+  const std::int64_t P = layout.padded, H = layout.halo, row_cells = layout.row_cells();
+  Taps kern[Dim][kBatch];
+  for (std::size_t i = first; i < last; i += kBatch) {
+    const int m = static_cast<int>(std::min<std::size_t>(kBatch, last - i));
+    std::int64_t index[kBatch] = {};
+    double offset[Dim][kBatch] = {};
+    for (int b = 0; b < m; ++b)
+      for (int j = 0; j < Dim; ++j) {
+        const Tap t = leftmost_tap(pts.x(j, i + static_cast<std::size_t>(b)), n, half);
+        offset[j][b] = t.offset;
+        if (j == Dim - 1)
+          index[b] += (layout.wrap_row(t.left) - row0) * row_cells;
+        else
+          index[b] += (t.left + H) * (j == 0 ? 1 : P);
+      }
+    for (int j = 0; j < Dim; ++j) {
+      for (int b = 0; b < kBatch; ++b) kern[j][b] = Eigen::Map<const Taps>(c + degree * Lanes);
+      for (int r = degree - 1; r >= 0; --r) {
+        const Eigen::Map<const Taps> cr(c + r * Lanes);
+        for (int b = 0; b < kBatch; ++b) kern[j][b] = kern[j][b] * offset[j][b] + cr;
+      }
+    }
+    for (int b = 0; b < m; ++b) {
+      double* const base = buffer + index[b];
+      const double weight = pts.w(i + static_cast<std::size_t>(b));
+      if constexpr (Dim == 1) {
+        Eigen::Map<Taps>(base) += weight * kern[0][b];
+      } else if constexpr (Dim == 2) {
+        const Taps k0 = kern[0][b];
+        for (int r = 0; r < W; ++r) Eigen::Map<Taps>(base + r * P) += (weight * kern[1][b][r]) * k0;
+      } else {
+        const Taps k0 = kern[0][b];
+        for (int r2 = 0; r2 < W; ++r2) {
+          const double a2 = weight * kern[2][b][r2];
+          for (int r1 = 0; r1 < W; ++r1)
+            Eigen::Map<Taps>(base + (r2 * P + r1) * P) += (a2 * kern[1][b][r1]) * k0;
+        }
+      }
+    }
+  }
+}
+
+/// Adds a padded row (P = n + 2H + lanes cells, cell c belonging to (c − H) mod n) into
+/// a row of n cells: three straight runs, no division.
+inline void fold_row(const double* source, std::int64_t P, std::int64_t H, std::int64_t n, double* target) noexcept {
+  for (std::int64_t c = 0; c < H; ++c) target[n - H + c] += source[c];
+  for (std::int64_t c = 0; c < n; ++c) target[c] += source[H + c];
+  for (std::int64_t c = H + n; c < P; ++c) target[c - H - n] += source[c];
+}
+
+/// Adds slab buffer s into the fine grid (row-major, axis 0 contiguous, n^Dim cells).
+template <int Dim>
+void fold_slab(const double* buffer, std::int64_t s, const SpreadLayout<Dim>& layout, double* grid) {
+  const std::int64_t n = layout.n, P = layout.padded, H = layout.halo;
+  const std::int64_t row0 = layout.bucket_row(layout.slab_first_bucket(s));
+  const std::int64_t rows = layout.slab_rows(s);
+  if constexpr (Dim == 1) {
+    for (std::int64_t r = 0; r < rows; ++r) grid[(row0 + r) % n] += buffer[r];
+  } else {
+    const std::int64_t cells = layout.row_cells();
+    for (std::int64_t r = 0; r < rows; ++r) {
+      double* const target = grid + ((row0 + r) % n) * (Dim == 2 ? n : n * n);
+      const double* const source = buffer + r * cells;
+      if constexpr (Dim == 2) {
+        fold_row(source, P, H, n, target);
+      } else {
+        for (std::int64_t c1 = 0; c1 < P; ++c1) {
+          const std::int64_t m1 = c1 < H ? n - H + c1 : c1 < H + n ? c1 - H : c1 - H - n;
+          fold_row(source + c1 * P, P, H, n, target + m1 * n);
+        }
+      }
+    }
+  }
+}
+
+/// What one evaluation needs besides the plan, kept for the next one (no page faults).
+template <int Dim>
+struct SpreadWorkspace {
+  SortedPoints<Dim> sorted;
+  std::vector<std::vector<double>> buffers;  // one per slab
+  fftw::AlignedArray<double> fine;
+  fftw::AlignedArray<std::complex<double>> transformed;
+};
+
+template <int Dim, int W>
+void spread_all(const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout, const KernelPolynomials& poly,
+                std::vector<std::vector<double>>& buffers, double* grid) {
+  constexpr int Lanes = (W + 3) / 4 * 4;
+  const std::int64_t slabs = layout.slabs;
+  buffers.resize(static_cast<std::size_t>(slabs));
+  std::exception_ptr error;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic, 1)
+#endif
+  for (std::int64_t s = 0; s < slabs; ++s) {
+    try {
+      auto& buffer = buffers[static_cast<std::size_t>(s)];
+      buffer.assign(static_cast<std::size_t>(layout.slab_rows(s) * layout.row_cells()) + Lanes, 0.0);
+      const std::int64_t b0 = layout.slab_first_bucket(s), b1 = layout.slab_first_bucket(s + 1);
+      spread_slab<Dim, W, Lanes>(pts, pts.bucket_start[static_cast<std::size_t>(b0)],
+                                 pts.bucket_start[static_cast<std::size_t>(b1)], layout.bucket_row(b0), layout, poly,
+                                 buffer.data());
+    } catch (...) {
+#if defined(_OPENMP)
+#pragma omp critical(freqmc_fast_error)
+#endif
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  for (std::int64_t s = 0; s < slabs; ++s) fold_slab<Dim>(buffers[static_cast<std::size_t>(s)].data(), s, layout, grid);
+}
+
+template <int Dim, int W = kMinWidth>
+void spread_dispatch(int width, const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout,
+                     const KernelPolynomials& poly, std::vector<std::vector<double>>& buffers, double* grid) {
+  if constexpr (W <= kMaxWidth) {
+    if (width == W) return spread_all<Dim, W>(pts, layout, poly, buffers, grid);
+    return spread_dispatch<Dim, W + 1>(width, pts, layout, poly, buffers, grid);
+  } else {
+    fail("kernel width ", width, " is outside [", kMinWidth, ", ", kMaxWidth, "]");
+  }
+}
+
+}  // namespace detail
+
+/// A plan for fast spectra on one grid at one accuracy. Reusable across patterns and
+/// threads (operator() is const and thread-safe).
+template <int Dim>
+class FastSpectrum {
+  static_assert(Dim >= 1 && Dim <= 3, "freqmc: the fast evaluator handles 1, 2 and 3 dimensions");
+
+ public:
+  static constexpr int dimension = Dim;
+
+  /// Choices the cost model makes unless given.
+  struct Options {
+    /// Upsampling factor σ, one of 1.25, 1.5, 2, 2.5, 3; 0 lets the cost model choose.
+    double upsampling = 0.0;
+  };
+
+  /// `points` is the expected N, for the cost model (0: assume N = grid size).
+  FastSpectrum(const FrequencyGrid<Dim>& grid, double tolerance, std::size_t points = 0, Options options = {})
+      : grid_(grid), tolerance_(tolerance) {
+    if (!(tolerance >= 1e-14 && tolerance <= 1e-2))
+      detail::fail("fast spectrum tolerance ", tolerance, " must lie in [1e-14, 1e-2]");
+    if (options.upsampling != 0.0 &&
+        std::find(std::begin(detail::kUpsampling), std::end(detail::kUpsampling), options.upsampling) ==
+            std::end(detail::kUpsampling))
+      detail::fail("upsampling ", options.upsampling, " is not one of 1.25, 1.5, 2, 2.5, 3");
+    params_ = detail::choose_spread_parameters(Dim, grid.bound(), points != 0 ? points : grid.size(), tolerance,
+                                               options.upsampling);
+    if (params_.error_bound > tolerance)
+      detail::fail("the fast evaluator cannot reach tolerance ", tolerance, " on this grid (best: ",
+                   params_.error_bound, "); use direct_spectrum");
+    const int W = params_.kernel.width, lanes = (W + 3) / 4 * 4;
+    poly_ = detail::KernelPolynomials(params_.kernel, lanes, detail::kernel_degree(W));
+    deconvolution_ = detail::KernelTransform(params_.kernel).inverse_on_grid(grid.bound(), params_.fine);
+    std::vector<int> dims(Dim, static_cast<int>(params_.fine));
+    detail::check_allocation(static_cast<std::size_t>(std::pow(static_cast<double>(params_.fine), Dim)),
+                             sizeof(double) * 3, "the fast evaluator's fine grid");
+    plan_ = fftw::plan(fftw::Kind::real_to_complex, dims);
+  }
+
+  const FrequencyGrid<Dim>& grid() const noexcept { return grid_; }
+  double tolerance() const noexcept { return tolerance_; }
+  /// The kernel's a-priori bound on |Ŝ_fast − Ŝ| / Σ|w_i| (≤ tolerance).
+  double error_bound() const noexcept { return params_.error_bound; }
+  int width() const noexcept { return params_.kernel.width; }
+  double beta() const noexcept { return params_.kernel.beta; }
+  double upsampling() const noexcept { return params_.upsampling; }
+  std::int64_t fine_size() const noexcept { return params_.fine; }
+
+  template <class Pattern>
+  Spectrum<Dim> operator()(const Pattern& pattern) const {
+    detail::require_pattern<Pattern>();
+    static_assert(std::decay_t<Pattern>::dimension == Dim, "freqmc: the pattern's dimension is not the plan's");
+    const auto view = detail::as_view(pattern);
+    const std::int64_t n = params_.fine;
+    const detail::SpreadLayout<Dim> layout(n, params_.kernel.width, poly_.lanes);
+    const auto workspace = acquire();
+    detail::SpreadWorkspace<Dim>& ws = *workspace;
+    detail::sort_by_bucket<Dim>(view, layout, ws.sorted);
+    if (ws.fine.size() != plan_->real_size()) ws.fine = fftw::AlignedArray<double>(plan_->real_size());
+    if (ws.transformed.size() != plan_->complex_size())
+      ws.transformed = fftw::AlignedArray<std::complex<double>>(plan_->complex_size());
+    std::fill(ws.fine.data(), ws.fine.data() + ws.fine.size(), 0.0);
+    detail::spread_dispatch<Dim>(params_.kernel.width, ws.sorted, layout, poly_, ws.buffers, ws.fine.data());
+    plan_->execute(ws.fine.data(), ws.transformed.data());
+    const std::complex<double>* const transformed = ws.transformed.data();
+
+    Spectrum<Dim> out(grid_);
+    const std::int64_t K = grid_.bound(), half = n / 2 + 1;
+    Frequency<Dim> k;
+    k.fill(-K);
+    for (std::size_t flat = 0; flat < out.size(); ++flat, detail::next_frequency<Dim>(k, K)) {
+      // B(k) at the FFT's index of k, or conj B(−k) when k_0 < 0 (not stored by r2c), and
+      // on the line k_0 = 0 when −k comes first: so the output is exactly Hermitian.
+      bool mirror = k[0] < 0;
+      if (k[0] == 0)
+        for (int j = 1; j < Dim; ++j)
+          if (k[j] != 0) {
+            mirror = k[j] < 0;
+            break;
+          }
+      std::int64_t index = 0;
+      double factor = 1.0;
+      for (int j = Dim - 1; j >= 0; --j) {
+        const std::int64_t kj = mirror ? -k[j] : k[j];
+        const std::int64_t wrapped = kj < 0 ? kj + n : kj;
+        index = index * (j == 0 ? half : n) + wrapped;
+        factor *= deconvolution_[static_cast<std::size_t>(k[j] < 0 ? -k[j] : k[j])];
+      }
+      const std::complex<double> b = transformed[static_cast<std::size_t>(index)];
+      out[flat] = factor * (mirror ? std::conj(b) : b);
+    }
+    return out;
+  }
+
+ private:
+  using Workspace = detail::SpreadWorkspace<Dim>;
+  /// A workspace from the pool (or a new one), returned to it when the handle dies.
+  std::shared_ptr<Workspace> acquire() const {
+    std::unique_ptr<Workspace> ws;
+    {
+      std::lock_guard<std::mutex> hold(pool_->mutex);
+      if (!pool_->free.empty()) {
+        ws = std::move(pool_->free.back());
+        pool_->free.pop_back();
+      }
+    }
+    if (!ws) ws = std::make_unique<Workspace>();
+    std::shared_ptr<Pool> pool = pool_;
+    return std::shared_ptr<Workspace>(ws.release(), [pool](Workspace* w) {
+      std::lock_guard<std::mutex> hold(pool->mutex);
+      pool->free.emplace_back(w);
+    });
+  }
+  struct Pool {
+    std::mutex mutex;
+    std::vector<std::unique_ptr<Workspace>> free;
+  };
+
+  FrequencyGrid<Dim> grid_;
+  double tolerance_;
+  detail::SpreadParameters params_;
+  detail::KernelPolynomials poly_;
+  std::vector<double> deconvolution_;
+  std::shared_ptr<const fftw::Plan> plan_;
+  std::shared_ptr<Pool> pool_ = std::make_shared<Pool>();
+};
+
+/// Ŝ on the grid to within tol·Σ|w_i| by the non-uniform FFT (a plan made for the call).
+template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
+Spectrum<Dim> fast_spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid, double tolerance) {
+  return FastSpectrum<Dim>(grid, tolerance, detail::as_view(pattern).size())(pattern);
+}
+
+}  // namespace freqmc

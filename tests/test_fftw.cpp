@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: MIT
+// spectrum/fftw.hpp: plans, their cache, thread safety, wisdom, errors.
+#include <freqmc/core/random.hpp>
+#include <freqmc/spectrum/fftw.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+#include "oracle.hpp"
+
+using namespace freqmc;
+
+namespace {
+
+/// The DFT by definition in long double, exact phases: X(k) = Σ_m x(m) e^{−2πi k·m/n}
+/// over row-major dims, for r2c.
+std::vector<std::complex<long double>> naive_r2c(const std::vector<double>& x, const std::vector<int>& dims) {
+  std::size_t total = 1;
+  for (int d : dims) total *= static_cast<std::size_t>(d);
+  const int last = dims.back(), half = last / 2 + 1;
+  std::vector<std::complex<long double>> out(total / static_cast<std::size_t>(last) * half);
+  for (std::size_t o = 0; o < out.size(); ++o) {
+    // Output multi-index (row-major, last axis halved).
+    std::vector<long> k(dims.size());
+    std::size_t rest = o;
+    k.back() = static_cast<long>(rest % half);
+    rest /= half;
+    for (int j = static_cast<int>(dims.size()) - 2; j >= 0; --j) {
+      k[j] = static_cast<long>(rest % dims[j]);
+      rest /= dims[j];
+    }
+    oracle::LongSum re, im;
+    for (std::size_t m = 0; m < total; ++m) {
+      std::size_t r = m;
+      long double t = 0;
+      for (int j = static_cast<int>(dims.size()) - 1; j >= 0; --j) {
+        const long mj = static_cast<long>(r % dims[j]);
+        r /= dims[j];
+        t += static_cast<long double>((k[j] * mj) % dims[j]) / dims[j];
+      }
+      const long double a = 2 * oracle::kPi * t;
+      re.add(x[m] * std::cos(a));
+      im.add(-x[m] * std::sin(a));
+    }
+    out[o] = {re.value(), im.value()};
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("r2c plans agree with the DFT by definition (relative RMS error ≤ 1e-15)", "[fftw]") {
+  // FFTW's error grows like u·log2(n) in RMS (Frigo & Johnson 2005): below 1e-15 here.
+  for (const std::vector<int>& dims : std::vector<std::vector<int>>{{1}, {7}, {64}, {9, 10}, {6, 5, 4}}) {
+    const auto plan = fftw::plan(fftw::Kind::real_to_complex, dims);
+    fftw::AlignedArray<double> in(plan->real_size());
+    fftw::AlignedArray<std::complex<double>> out(plan->complex_size());
+    std::vector<double> x(plan->real_size());
+    const RandomStream s(1, dims.size(), static_cast<std::uint32_t>(plan->real_size()));
+    for (std::size_t i = 0; i < x.size(); ++i) in[i] = x[i] = s.uniform(i) - 0.5;
+    plan->execute(in.data(), out.data());
+    const auto exact = naive_r2c(x, dims);
+    long double err = 0, norm = 0;
+    for (std::size_t i = 0; i < exact.size(); ++i) {
+      err += std::norm(std::complex<long double>(out[i].real(), out[i].imag()) - exact[i]);
+      norm += std::norm(exact[i]);
+    }
+    INFO("dims " << dims.size() << "-D, " << plan->real_size() << " cells");
+    CHECK(static_cast<double>(std::sqrt(err / norm)) <= 1e-15);
+    for (std::size_t i = 0; i < x.size(); ++i) REQUIRE(in[i] == x[i]);  // r2c keeps its input
+  }
+}
+
+TEST_CASE("c2c and c2r plans invert each other up to the size", "[fftw]") {
+  const std::vector<int> dims = {12, 10};
+  const auto forward = fftw::plan(fftw::Kind::real_to_complex, dims);
+  const auto backward = fftw::plan(fftw::Kind::complex_to_real, dims);
+  fftw::AlignedArray<double> x(forward->real_size()), y(forward->real_size());
+  fftw::AlignedArray<std::complex<double>> X(forward->complex_size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.37 * i) + 0.1;
+  forward->execute(x.data(), X.data());
+  backward->execute(X.data(), y.data());
+  for (std::size_t i = 0; i < x.size(); ++i) REQUIRE(std::abs(y[i] / 120.0 - x[i]) <= 1e-15);
+  const auto cf = fftw::plan(fftw::Kind::complex_forward, {8});
+  const auto cb = fftw::plan(fftw::Kind::complex_backward, {8});
+  fftw::AlignedArray<std::complex<double>> a(8), b(8), c(8);
+  for (int i = 0; i < 8; ++i) a[i] = {double(i), 1.0 - i};
+  cf->execute(a.data(), b.data());
+  cb->execute(b.data(), c.data());
+  for (int i = 0; i < 8; ++i) REQUIRE(std::abs(c[i] / 8.0 - a[i]) <= 1e-15);
+}
+
+TEST_CASE("plans are cached by their key and refuse misuse with a clear error", "[fftw]") {
+  const auto a = fftw::plan(fftw::Kind::real_to_complex, {16, 16});
+  CHECK(a == fftw::plan(fftw::Kind::real_to_complex, {16, 16}));
+  CHECK(a != fftw::plan(fftw::Kind::complex_to_real, {16, 16}));
+  CHECK(a != fftw::plan(fftw::Kind::real_to_complex, {16, 18}));
+  CHECK(a != fftw::plan(fftw::Kind::real_to_complex, {16, 16}, fftw::Rigor::measure));
+  fftw::clear_plan_cache();
+  CHECK(a != fftw::plan(fftw::Kind::real_to_complex, {16, 16}));  // a new plan; `a` still works
+  fftw::AlignedArray<double> in(256);
+  fftw::AlignedArray<std::complex<double>> out(16 * 9 + 1);
+  CHECK_NOTHROW(a->execute(in.data(), out.data()));
+  CHECK_THROWS_WITH(a->execute(in.data() + 1, out.data()), Catch::Matchers::Contains("aligned"));
+  CHECK_THROWS_AS(a->execute(out.data(), out.data()), freqmc::invalid_argument);  // wrong kind
+  CHECK_THROWS_AS(fftw::Plan(fftw::Kind::real_to_complex, {0}), freqmc::invalid_argument);
+  CHECK_THROWS_AS(fftw::Plan(fftw::Kind::real_to_complex, {}), freqmc::invalid_argument);
+}
+
+TEST_CASE("a plan FFTW cannot make is an fft_error, not a crash; wisdom round-trips", "[fftw]") {
+  // Wisdom-only planning of a size no plan was measured for yields FFTW's NULL plan.
+  CHECK_THROWS_AS(fftw::Plan(fftw::Kind::real_to_complex, {4099}, fftw::Rigor::wisdom_only), fft_error);
+  // Measure a plan, export the wisdom, forget it, import it: wisdom-only planning works.
+  { fftw::Plan measured(fftw::Kind::real_to_complex, {4099}, fftw::Rigor::measure); }
+  const std::string path = "freqmc_test_wisdom.txt";
+  fftw::export_wisdom(path);
+  fftw_forget_wisdom();
+  CHECK_THROWS_AS(fftw::Plan(fftw::Kind::real_to_complex, {4099}, fftw::Rigor::wisdom_only), fft_error);
+  fftw::import_wisdom(path);
+  CHECK_NOTHROW(fftw::Plan(fftw::Kind::real_to_complex, {4099}, fftw::Rigor::wisdom_only));
+  std::remove(path.c_str());
+  CHECK_THROWS_AS(fftw::import_wisdom("/nonexistent/wisdom"), fft_error);
+}
+
+TEST_CASE("planning from many threads at once is serialized and gives correct plans", "[fftw][threads]") {
+  // Eight threads plan and run transforms of overlapping sizes concurrently, through
+  // the cache and around it; every result must equal a plan made alone.
+  std::atomic<int> wrong{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 8; ++t)
+    threads.emplace_back([t, &wrong] {
+      for (int r = 0; r < 20; ++r) {
+        const int n = 8 + (t * 7 + r * 3) % 23;
+        const auto cached = fftw::plan(fftw::Kind::real_to_complex, {n, n + 1});
+        const fftw::Plan own(fftw::Kind::real_to_complex, {n, n + 1});
+        fftw::AlignedArray<double> in(cached->real_size());
+        fftw::AlignedArray<std::complex<double>> a(cached->complex_size()), b(cached->complex_size());
+        for (std::size_t i = 0; i < in.size(); ++i) in[i] = std::cos(0.1 * i + t);
+        cached->execute(in.data(), a.data());
+        own.execute(in.data(), b.data());
+        for (std::size_t i = 0; i < a.size(); ++i)
+          if (a[i] != b[i]) ++wrong;
+      }
+    });
+  for (auto& th : threads) th.join();
+  CHECK(wrong == 0);
+}
+
+namespace {
+std::atomic<int> lock_calls{0};
+std::mutex custom_mutex;
+}  // namespace
+
+TEST_CASE("an application can install its own planner lock", "[fftw]") {
+  fftw::set_planner_lock({[](void*) {
+                            ++lock_calls;
+                            custom_mutex.lock();
+                          },
+                          [](void*) { custom_mutex.unlock(); }, nullptr});
+  const int before = lock_calls;
+  { fftw::Plan p(fftw::Kind::real_to_complex, {33}); }  // plan and destroy: two locked sections
+  CHECK(lock_calls - before == 2);
+  fftw::set_planner_lock({});
+  { fftw::Plan p(fftw::Kind::real_to_complex, {33}); }
+  CHECK(lock_calls - before == 2);
+  CHECK_THROWS_AS(fftw::set_planner_lock({[](void*) {}, nullptr, nullptr}), freqmc::invalid_argument);
+}

@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: MIT
+// spectrum/fast.hpp: the non-uniform FFT against the exact evaluator.
+//
+// Contract: |Ŝ_fast(k) − Ŝ(k)| ≤ tol · Σ_i|w_i| for every k of the grid, tol ∈ [1e-14,
+// 1e-2]. The reference (direct_spectrum, within 1e-13·Σ|w_i|, measured ~1e-17) is far
+// more accurate than every tolerance tested against it except 1e-14, where its own
+// worst-case error is added to the allowance.
+#include <freqmc/freqmc.hpp>
+#include <freqmc/spectrum/spectrum.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <thread>
+#include <vector>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+#include "oracle.hpp"
+
+using namespace freqmc;
+
+namespace {
+
+enum class Points { uniform, seams, clustered, single };
+
+/// Hard inputs: points on the torus seams (0 and the largest double below 1), a tight
+/// cluster (every point within 1e-9 of one place: the phases of all points align, the
+/// worst case of the error model), one point; weights of both signs.
+template <int Dim>
+SamplingPattern<Dim> hard_points(Points kind, std::size_t n, std::uint64_t seed) {
+  if (kind == Points::single) n = 1;
+  PointMatrix<Dim> x(Dim, static_cast<Eigen::Index>(n));
+  Eigen::VectorXd w(static_cast<Eigen::Index>(n));
+  const RandomStream s(seed, static_cast<std::uint64_t>(kind), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int j = 0; j < Dim; ++j) {
+      const double u = s.uniform(i * Dim + static_cast<std::size_t>(j));
+      double v = u;
+      if (kind == Points::seams) v = (i + static_cast<std::size_t>(j)) % 3 == 0 ? 0.0 : (i + j) % 3 == 1 ? detail::kBelowOne : u;
+      if (kind == Points::clustered) v = 0.3141592653 + 1e-9 * u;
+      if (kind == Points::single) v = 0.7071067811865476;
+      x(j, static_cast<Eigen::Index>(i)) = v;
+    }
+    w[static_cast<Eigen::Index>(i)] = s.uniform(1000000 + i) - 0.35;
+  }
+  return SamplingPattern<Dim>(std::move(x), std::move(w));
+}
+
+template <int Dim>
+double relative_error(const Spectrum<Dim>& fast, const Spectrum<Dim>& exact, double mass) {
+  double worst = 0.0;
+  for (std::size_t f = 0; f < fast.size(); ++f) worst = std::max(worst, std::abs(fast[f] - exact[f]));
+  return worst / mass;
+}
+
+template <int Dim>
+void check_contract(std::int64_t K, std::size_t n) {
+  const FrequencyGrid<Dim> grid(K);
+  for (Points kind : {Points::uniform, Points::seams, Points::clustered, Points::single}) {
+    const auto p = hard_points<Dim>(kind, n, 7);
+    const Spectrum<Dim> exact = direct_spectrum(p, grid);
+    const double mass = oracle::mass(p);
+    for (double tol : {1e-2, 1e-4, 1e-6, 1e-9, 1e-12, 1e-14}) {
+      const char* names[] = {"uniform", "seams", "clustered", "single"};
+      INFO(Dim << "-D, K = " << K << ", " << names[static_cast<int>(kind)] << ", tol " << tol);
+      bool reachable = true;
+      try {
+        FastSpectrum<Dim> plan(grid, tol, p.size());
+        const double err = relative_error(plan(p), exact, mass);
+        std::printf("  %d-D  K=%-4lld %-9s tol %.0e: W=%2d σ=%.2f  bound %.1e  error %.1e\n", Dim,
+                    static_cast<long long>(K), names[static_cast<int>(kind)], tol, plan.width(), plan.upsampling(),
+                    plan.error_bound(), err);
+        CHECK(plan.error_bound() <= tol);
+        CHECK(err <= tol + detail::kDirectAccuracy);
+      } catch (const freqmc::invalid_argument& e) {
+        reachable = false;
+        std::printf("  %d-D  K=%-4lld %-9s tol %.0e: refused (%s)\n", Dim, static_cast<long long>(K),
+                    names[static_cast<int>(kind)], tol, "needs the direct evaluator");
+      }
+      // Only the tightest tolerance may be out of the fast evaluator's reach.
+      if (tol > 1e-14) CHECK(reachable);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the fast evaluator keeps |error| ≤ tol·Σ|w| on hard inputs, 1-D", "[fast]") {
+  std::printf("fast vs direct, max over the grid of |Ŝ_fast − Ŝ| / Σ|w_i|:\n");
+  check_contract<1>(100, 300);  // K even
+  check_contract<1>(257, 300);  // K odd
+}
+
+TEST_CASE("the fast evaluator keeps |error| ≤ tol·Σ|w| on hard inputs, 2-D", "[fast]") {
+  check_contract<2>(24, 400);
+  check_contract<2>(31, 400);
+}
+
+TEST_CASE("the fast evaluator keeps |error| ≤ tol·Σ|w| on hard inputs, 3-D", "[fast]") {
+  check_contract<3>(6, 300);
+  check_contract<3>(9, 300);
+}
+
+TEST_CASE("the kernel error table bounds the one-point error at random (ξ, δ)", "[fast][kernel]") {
+  // The table was sampled on 1025 × 512 points and multiplied by 1.5. Here 4000 random
+  // points per entry must stay below it, and its sampled maximum must be attained to
+  // within a factor 3 (the table is an upper bound, not a loose one).
+  const RandomStream s(11, 0, 0);
+  for (std::size_t si = 0; si < std::size(detail::kUpsampling); ++si)
+    for (int W = detail::kMinWidth; W <= detail::kMaxWidth; W += 2) {
+      const double sigma = detail::kUpsampling[si], table = detail::kKernelError[si][W - detail::kMinWidth];
+      const detail::SpreadKernel kernel = detail::es_kernel(W, sigma);
+      const detail::KernelTransform transform(kernel);
+      double worst = 0.0;
+      for (int t = 0; t < 4000; ++t) {
+        const double xi = s.uniform(2 * t) / (2 * sigma), delta = s.uniform(2 * t + 1);
+        worst = std::max(worst, detail::one_point_error_at(kernel, transform, xi, delta));
+      }
+      INFO("σ = " << sigma << ", W = " << W << ": table " << table << ", random max " << worst);
+      CHECK(worst <= table);
+      CHECK(worst * 3.0 >= table / 1.5);
+    }
+}
+
+TEST_CASE("the kernel polynomials' fit error, counted in the bound, is sampled well", "[fast][kernel]") {
+  // The plan's bound counts 2·fit_error (fit_error samples 513 offsets): the largest
+  // difference at 20 000 random offsets must stay below that.
+  const RandomStream s(12, 0, 0);
+  for (std::size_t si = 0; si < std::size(detail::kUpsampling); ++si)
+    for (int W = detail::kMinWidth; W <= detail::kMaxWidth; W += 3) {
+      const detail::SpreadKernel kernel = detail::es_kernel(W, detail::kUpsampling[si]);
+      const detail::KernelPolynomials poly(kernel, (W + 3) / 4 * 4, detail::kernel_degree(W));
+      double worst = 0.0;
+      for (int t = 0; t < 20000; ++t) {
+        const double off = s.uniform(static_cast<std::uint64_t>(t));
+        const int j = t % W;
+        double p = 0.0;
+        for (int r = poly.degree; r >= 0; --r) p = p * off + poly.coefficients[static_cast<std::size_t>(r * poly.lanes + j)];
+        worst = std::max(worst, std::abs(p - kernel(0.5 * W - off - j)));
+      }
+      INFO("σ = " << detail::kUpsampling[si] << ", W = " << W);
+      CHECK(worst <= 2.0 * poly.fit_error(kernel) + 1e-300);
+    }
+}
+
+TEST_CASE("fast spectra are Hermitian, and a plan serves many patterns and threads", "[fast][threads]") {
+  const FrequencyGrid<2> grid(40);
+  const FastSpectrum<2> plan(grid, 1e-10, 2000);
+  std::vector<SamplingPattern<2>> patterns;
+  for (std::uint64_t r = 0; r < 8; ++r) patterns.push_back(patterns::Jittered<2>{5}(2025, r));
+  std::vector<Spectrum<2>> alone;
+  for (const auto& p : patterns) alone.push_back(plan(p));
+  for (std::size_t f = 0; f < alone[0].size(); ++f) {
+    const auto k = grid.frequency(f);
+    REQUIRE(alone[0]({-k[0], -k[1]}) == std::conj(alone[0][f]));
+  }
+  // Eight threads at once on the same plan: the same bits as one at a time.
+  std::vector<Spectrum<2>> together(patterns.size(), Spectrum<2>(grid));
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < patterns.size(); ++t)
+    threads.emplace_back([&, t] { together[t] = plan(patterns[t]); });
+  for (auto& th : threads) th.join();
+  for (std::size_t t = 0; t < patterns.size(); ++t)
+    for (std::size_t f = 0; f < grid.size(); ++f) REQUIRE(together[t][f] == alone[t][f]);
+}
+
+TEST_CASE("the fast evaluator refuses what it cannot do, naming the value", "[fast]") {
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_WITH(FastSpectrum<2>(FrequencyGrid<2>(10), 1e-15), Contains("1e-14"));
+  CHECK_THROWS_WITH(FastSpectrum<2>(FrequencyGrid<2>(10), 0.5), Contains("tolerance"));
+  CHECK_THROWS_AS(FastSpectrum<1>(FrequencyGrid<1>(10), std::nan("")), freqmc::invalid_argument);
+  FastSpectrum<2>::Options o;
+  o.upsampling = 1.75;
+  CHECK_THROWS_WITH(FastSpectrum<2>(FrequencyGrid<2>(10), 1e-6, 0, o), Contains("1.75"));
+  o.upsampling = 1.25;  // σ = 1.25 cannot reach 1e-12 with W ≤ 16
+  CHECK_THROWS_WITH(FastSpectrum<2>(FrequencyGrid<2>(10), 1e-12, 0, o), Contains("direct_spectrum"));
+}
+
+#if defined(_OPENMP)
+TEST_CASE("fast spectra are bit-identical for any thread count", "[fast][openmp]") {
+  const auto p = patterns::Poisson<2>{3}(200000, 0);
+  const FastSpectrum<2> plan(FrequencyGrid<2>(60), 1e-9, p.size());
+  omp_set_num_threads(1);
+  const auto one = plan(p);
+  omp_set_num_threads(2);
+  const auto two = plan(p);
+  omp_set_num_threads(3);
+  const auto three = plan(p);
+  for (std::size_t f = 0; f < one.size(); ++f) {
+    REQUIRE(one[f] == two[f]);
+    REQUIRE(one[f] == three[f]);
+  }
+}
+#endif
+
+TEST_CASE("spectrum() chooses: exact when asked, fast when it is faster and accurate enough", "[fast][spectrum]") {
+  const auto p = patterns::Poisson<2>{4}(20000, 0);
+  const FrequencyGrid<2> grid(64);
+  const Spectrum<2> exact = direct_spectrum(p, grid);
+  const double mass = oracle::mass(p);
+  // tol = 0 is exact: the same bits as the direct evaluator.
+  const Spectrum<2> zero = spectrum(p, grid, 0.0);
+  for (std::size_t f = 0; f < grid.size(); ++f) REQUIRE(zero[f] == exact[f]);
+  // Below the fast path's reach (1e-15), exact too.
+  const Spectrum<2> tight = spectrum(p, grid, 1e-15);
+  for (std::size_t f = 0; f < grid.size(); ++f) REQUIRE(tight[f] == exact[f]);
+  // 20 000 points × 16 641 frequencies: the fast path is cheaper, and within tol.
+  for (double tol : {1e-3, 1e-8, 1e-12}) {
+    const Spectrum<2> s = spectrum(p, grid, tol);
+    const double err = relative_error(s, exact, mass);
+    INFO("tol " << tol << ": error " << err);
+    CHECK(err <= tol + detail::kDirectAccuracy);
+    CHECK(err > 0.0);  // it did take the fast path
+  }
+  // A handful of points: direct is cheaper, and chosen (exact bits).
+  const auto few = patterns::Poisson<2>{4}(5, 0);
+  const Spectrum<2> d = spectrum(few, FrequencyGrid<2>(8), 1e-6), e = direct_spectrum(few, FrequencyGrid<2>(8));
+  for (std::size_t f = 0; f < d.size(); ++f) REQUIRE(d[f] == e[f]);
+  CHECK_THROWS_AS(spectrum(p, grid, -1.0), freqmc::invalid_argument);
+}
