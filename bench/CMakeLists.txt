@@ -5,3 +5,14 @@ add_executable(bench_direct_spectrum bench_direct_spectrum.cpp)
 target_link_libraries(bench_direct_spectrum PRIVATE freqmc::freqmc freqmc_project_options benchmark::benchmark)
 target_compile_options(bench_direct_spectrum PRIVATE -O3 -march=native -DNDEBUG
   $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)  # Eigen's AVX-512 intrinsics under GCC 12
+
+if(TARGET freqmc::fftw)
+  # The freqmc side of compare_nufft.py, with OpenMP when available (OMP_NUM_THREADS).
+  find_package(OpenMP)
+  add_executable(nufft_driver nufft_driver.cpp)
+  target_link_libraries(nufft_driver PRIVATE freqmc::fftw freqmc_project_options)
+  target_compile_options(nufft_driver PRIVATE -O3 -march=native -DNDEBUG $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(nufft_driver PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+endif()

@@ -34,7 +34,22 @@ int main() {
         const double xi = xi_max * a / kXi;
         for (int b = 0; b < kDelta; ++b) worst = std::max(worst, one_point_error_at(kernel, transform, xi, b / double(kDelta)));
       }
-      std::printf("%.3e%s", kSafety * worst, W < kMaxWidth ? ", " : "");
+      std::printf("%.3e%s", kSafety * worst * 1.001, W < kMaxWidth ? ", " : "");  // rounded up
+    }
+    std::printf("},\n");
+  }
+  std::printf("};\n");
+  std::printf("/// kKernelFitError[s][W − kMinWidth]: what the polynomials (degree kernel_degree(W)) add\n");
+  std::printf("/// to the one-point error, KernelPolynomials::relative_fit_error at ξ = 1/(2σ).\n");
+  std::printf("inline constexpr double kKernelFitError[5][%d] = {\n", kMaxWidth - kMinWidth + 1);
+  for (double sigma : {1.25, 1.5, 2.0, 2.5, 3.0}) {
+    std::printf("    {");
+    for (int W = kMinWidth; W <= kMaxWidth; ++W) {
+      const SpreadKernel kernel = es_kernel(W, sigma);
+      const KernelPolynomials poly(kernel, (W + 3) / 4 * 4, kernel_degree(W));
+      // Rounded up in the third digit.
+      const double fit = poly.relative_fit_error(kernel, 1.0 / (2.0 * sigma)) * 1.001;
+      std::printf("%.3e%s", fit, W < kMaxWidth ? ", " : "");
     }
     std::printf("},\n");
   }

@@ -29,8 +29,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Core>
@@ -65,19 +67,11 @@ struct SpreadCosts {
          fft_cell_log = 0.3;
 };
 
-/// The polynomial degree used for width W.
-inline int kernel_degree(int width) noexcept { return width + 3; }
-
 /// The error bound of width W at upsampling table entry s in `dim` dimensions: per axis
-/// the kernel's r_max (kernel_table.hpp) plus what the polynomial fit adds, at most
-/// W·(fit error)/φ̂(ξ_max) relative to the spectrum; (1 + per axis)^dim − 1 in all.
-inline double kernel_error_bound(std::size_t s, int W, int dim) {
-  const SpreadKernel kernel = es_kernel(W, kUpsampling[s]);
-  const KernelPolynomials poly(kernel, (W + 3) / 4 * 4, kernel_degree(W));
-  // fit_error samples s on 513 points; the fit is smooth between them but for the edge
-  // taps, hence the factor 2.
-  const double fit = 2.0 * W * poly.fit_error(kernel) / KernelTransform(kernel)(0.5 / kUpsampling[s]);
-  return std::pow(1.0 + kKernelError[s][W - kMinWidth] + fit, dim) - 1.0;
+/// the kernel's r_max plus what the polynomial fit adds (both from kernel_table.hpp);
+/// (1 + per axis)^dim − 1 in all.
+inline double kernel_error_bound(std::size_t s, int W, int dim) noexcept {
+  return std::pow(1.0 + kKernelError[s][W - kMinWidth] + kKernelFitError[s][W - kMinWidth], dim) - 1.0;
 }
 
 /// The parameters for a grid ‖k‖∞ ≤ K in `dim` dimensions, N points, tolerance `tol`
@@ -94,8 +88,6 @@ inline SpreadParameters choose_spread_parameters(int dim, std::int64_t K, std::s
     const std::int64_t n = smooth_size(std::max<std::int64_t>(
         static_cast<std::int64_t>(std::ceil(sigma * static_cast<double>(2 * K + 1))), 2 * kMaxWidth));
     for (int W = kMinWidth; W <= kMaxWidth; ++W) {
-      // The table alone is a lower bound of the total: skip widths it already rules out.
-      if (std::pow(1.0 + kKernelError[s][W - kMinWidth], dim) - 1.0 > tol && W < kMaxWidth) continue;
       const double bound = kernel_error_bound(s, W, dim);
       if (closest.fine == 0 || bound < closest.error_bound) closest = {es_kernel(W, sigma), sigma, n, bound, 0.0};
       if (bound > tol) continue;
@@ -474,10 +466,38 @@ class FastSpectrum {
   std::shared_ptr<Pool> pool_ = std::make_shared<Pool>();
 };
 
-/// Ŝ on the grid to within tol·Σ|w_i| by the non-uniform FFT (a plan made for the call).
+namespace detail {
+
+/// The plans fast_spectrum() made, by grid, tolerance and ⌈log2 N⌉ (the cost model's
+/// choice depends on N only coarsely): repeated calls, a sweep's realizations, reuse
+/// them as FFTW reuses its plans.
+template <int Dim>
+std::shared_ptr<const FastSpectrum<Dim>> cached_fast_plan(const FrequencyGrid<Dim>& grid, double tol, std::size_t n) {
+  struct Cache {
+    std::mutex mutex;
+    std::map<std::tuple<std::int64_t, double, int>, std::shared_ptr<const FastSpectrum<Dim>>> plans;
+  };
+  static Cache cache;
+  int log_n = 0;
+  while ((std::size_t{1} << log_n) < n && log_n < 62) ++log_n;
+  const auto key = std::make_tuple(grid.bound(), tol, log_n);
+  {
+    std::lock_guard<std::mutex> hold(cache.mutex);
+    const auto it = cache.plans.find(key);
+    if (it != cache.plans.end()) return it->second;
+  }
+  auto made = std::make_shared<const FastSpectrum<Dim>>(grid, tol, std::size_t{1} << log_n);
+  std::lock_guard<std::mutex> hold(cache.mutex);
+  return cache.plans.emplace(key, std::move(made)).first->second;
+}
+
+}  // namespace detail
+
+/// Ŝ on the grid to within tol·Σ|w_i| by the non-uniform FFT, with a plan cached for
+/// later calls on the same grid and tolerance.
 template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 Spectrum<Dim> fast_spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid, double tolerance) {
-  return FastSpectrum<Dim>(grid, tolerance, detail::as_view(pattern).size())(pattern);
+  return (*detail::cached_fast_plan<Dim>(grid, tolerance, detail::as_view(pattern).size()))(pattern);
 }
 
 }  // namespace freqmc

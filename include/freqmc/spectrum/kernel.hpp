@@ -82,10 +82,29 @@ class KernelTransform {
     }
     return sum;
   }
-  /// 1/φ̂(k/n) for k = 0 … K: the deconvolution factors of one axis.
+  /// 1/φ̂(k/n) for k = 0 … K: the deconvolution factors of one axis. cos(2πk z_q/n) by
+  /// rotation across k, vectorized over the nodes, re-anchored exactly every 32 steps
+  /// (drift below 32·5u).
   std::vector<double> inverse_on_grid(std::int64_t K, std::int64_t n) const {
+    const std::size_t Q = nodes_.size();
+    std::vector<double> step_c(Q), step_s(Q), c(Q), s(Q), turns(Q);
+    for (std::size_t q = 0; q < Q; ++q) {
+      turns[q] = nodes_[q] / static_cast<double>(n);
+      sincos_turn(turns[q], step_s[q], step_c[q]);
+    }
     std::vector<double> out(static_cast<std::size_t>(K) + 1);
-    for (std::int64_t k = 0; k <= K; ++k) out[static_cast<std::size_t>(k)] = 1.0 / (*this)(static_cast<double>(k) / n);
+    for (std::int64_t k = 0; k <= K; ++k) {
+      if (k % 32 == 0)
+        for (std::size_t q = 0; q < Q; ++q) sincos_turn(static_cast<double>(k) * turns[q], s[q], c[q]);
+      double sum = 0.0;
+      for (std::size_t q = 0; q < Q; ++q) sum += scaled_[q] * c[q];
+      out[static_cast<std::size_t>(k)] = 1.0 / sum;
+      for (std::size_t q = 0; q < Q; ++q) {
+        const double nc = c[q] * step_c[q] - s[q] * step_s[q];
+        s[q] = s[q] * step_c[q] + c[q] * step_s[q];
+        c[q] = nc;
+      }
+    }
     return out;
   }
 
@@ -116,6 +135,9 @@ inline double one_point_error_at(const SpreadKernel& kernel, const KernelTransfo
   return std::hypot(re / f - 1.0, im / f);
 }
 
+/// The degree of the polynomials that evaluate a kernel of width W.
+inline int kernel_degree(int width) noexcept { return width + 3; }
+
 /// The kernel on its W taps as polynomials of the in-cell offset s ∈ [0, 1]:
 /// tap j (j < W) of a point whose leftmost tap is l = ⌈t − W/2⌉ is φ(W/2 − s − j)
 /// with s = l + W/2 − t. Coefficients are stored degree by degree, `lanes` taps
@@ -143,6 +165,13 @@ struct KernelPolynomials {
       const Eigen::Matrix<long double, Eigen::Dynamic, 1> c = lu.solve(values);
       for (int r = 0; r < m; ++r) coefficients[static_cast<std::size_t>(r * lanes + j)] = static_cast<double>(c[r]);
     }
+  }
+
+  /// What the fit adds to the one-point error, relative to the spectrum: at most
+  /// W·|p − φ|_max / φ̂(ξ_max), with |p − φ|_max sampled on 513 offsets and doubled (the
+  /// fit is smooth between samples except on the edge taps).
+  double relative_fit_error(const SpreadKernel& kernel, double xi_max) const {
+    return 2.0 * width * fit_error(kernel) / KernelTransform(kernel)(xi_max);
   }
 
   /// The largest difference from the kernel over a fine sampling of s.

@@ -37,8 +37,7 @@ Spectrum<Dim> spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid, d
                             detail::kDirectTermsPerNanosecond[Dim - 1];
       const detail::SpreadParameters fast =
           detail::choose_spread_parameters(Dim, grid.bound(), n, std::min(tolerance, 1e-2));
-      if (fast.error_bound <= tolerance && fast.cost < direct)
-        return FastSpectrum<Dim>(grid, std::min(tolerance, 1e-2), n)(pattern);
+      if (fast.error_bound <= tolerance && fast.cost < direct) return fast_spectrum(pattern, grid, std::min(tolerance, 1e-2));
     }
   }
   return direct_spectrum(pattern, grid);
