@@ -128,6 +128,21 @@ TEST_CASE("the kernel error table bounds the one-point error at random (ξ, δ)"
     }
 }
 
+TEST_CASE("the tabulated fit error is what the polynomials make", "[fast][kernel]") {
+  // kKernelFitError was written (rounded up by 0.1 %) by the generator from the same
+  // computation: it must be at least that, and not more than 0.5 % above.
+  for (std::size_t si = 0; si < std::size(detail::kUpsampling); ++si)
+    for (int W = detail::kMinWidth; W <= detail::kMaxWidth; ++W) {
+      const detail::SpreadKernel kernel = detail::es_kernel(W, detail::kUpsampling[si]);
+      const detail::KernelPolynomials poly(kernel, (W + 3) / 4 * 4, detail::kernel_degree(W));
+      const double fit = poly.relative_fit_error(kernel, 0.5 / detail::kUpsampling[si]);
+      const double table = detail::kKernelFitError[si][W - detail::kMinWidth];
+      INFO("σ = " << detail::kUpsampling[si] << ", W = " << W << ": computed " << fit << ", table " << table);
+      CHECK(table >= fit);
+      CHECK(table <= 1.005 * fit);
+    }
+}
+
 TEST_CASE("the kernel polynomials' fit error, counted in the bound, is sampled well", "[fast][kernel]") {
   // The plan's bound counts 2·fit_error (fit_error samples 513 offsets): the largest
   // difference at 20 000 random offsets must stay below that.
