@@ -10,7 +10,7 @@ set(FREQMC_TESTS
   test_aliasing)
 # The FFT-based parts, when FFTW3 was found.
 if(TARGET freqmc::fftw)
-  list(APPEND FREQMC_TESTS test_fftw test_spectrum_fast)
+  list(APPEND FREQMC_TESTS test_fftw test_spectrum_fast test_power_variance)
   # Regenerates include/freqmc/spectrum/kernel_table.hpp (16 s; not part of the suite):
   #   cmake --build build --target kernel_error_table && build/tests/kernel_error_table > …
   add_executable(kernel_error_table EXCLUDE_FROM_ALL tools/kernel_error_table.cpp)
@@ -20,7 +20,7 @@ endif()
 foreach(name IN LISTS FREQMC_TESTS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE freqmc::freqmc freqmc_project_options Catch2::Catch2WithMain)
-  if(name STREQUAL "test_fftw" OR name STREQUAL "test_spectrum_fast")
+  if(name MATCHES "^test_(fftw|spectrum_fast|power_variance)$")
     target_link_libraries(${name} PRIVATE freqmc::fftw)
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)

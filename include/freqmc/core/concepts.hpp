@@ -8,6 +8,7 @@
 //   double integral() const;                                          // I = f̂(0)
 //   std::complex<double> coefficient(const freqmc::Frequency<Dim>&) const;  // f̂(k)
 //   double tail_bound(std::int64_t K) const;  // ≥ Σ_{‖k‖∞>K} |f̂(k)|, rigorous
+//   double squared_norm() const;              // ∫ f² = Σ_k |f̂(k)|² (Parseval)
 // Traits detect each one; an analysis that lacks one stops compilation with a
 // static_assert that says what to add. With C++20 the same tests are concepts.
 #pragma once
@@ -55,6 +56,12 @@ template <class F>
 struct has_tail_bound<F, std::void_t<decltype(std::declval<const F&>().tail_bound(std::int64_t{}))>>
     : std::is_convertible<decltype(std::declval<const F&>().tail_bound(std::int64_t{})), double> {};
 
+template <class F, class = void>
+struct has_squared_norm : std::false_type {};
+template <class F>
+struct has_squared_norm<F, std::void_t<decltype(std::declval<const F&>().squared_norm())>>
+    : std::is_convertible<decltype(std::declval<const F&>().squared_norm()), double> {};
+
 template <class P>
 struct is_sampling_pattern : std::false_type {};
 template <int Dim>
@@ -91,6 +98,9 @@ inline constexpr bool has_fourier_coefficients_v = detail::has_coefficient<F>::v
 /// (steps, disks) have none: no finite bound exists.
 template <class F>
 inline constexpr bool has_tail_bound_v = detail::has_tail_bound<F>::value;
+/// F knows ∫f², so Σ_{‖k‖∞>K} |f̂(k)|² follows from Parseval even where Σ|f̂(k)| diverges.
+template <class F>
+inline constexpr bool has_squared_norm_v = detail::has_squared_norm<F>::value;
 /// P is a SamplingPattern<Dim> or a SamplingPatternView<Dim>.
 template <class P>
 inline constexpr bool is_sampling_pattern_v = detail::is_sampling_pattern<std::decay_t<P>>::value;
@@ -134,7 +144,8 @@ constexpr void require_coefficients() {
   static_assert(has_fourier_coefficients_v<F>,
                 "freqmc: this analysis needs the integrand's Fourier coefficients. Add a member "
                 "`std::complex<double> coefficient(const freqmc::Frequency<Dim>& k) const` returning "
-                "f̂(k) = ∫ f(x) e^{-2πi k·x} dx.");
+                "f̂(k) = ∫ f(x) e^{-2πi k·x} dx, or wrap a callable in freqmc::integrands::sampled<Dim>(f, K) "
+                "(its spectrum by FFT, freqmc/integrands/sampled.hpp).");
 }
 template <class P>
 constexpr void require_pattern() {

@@ -35,6 +35,7 @@ class Disk {
     return dx * dx + dy * dy < radius_ * radius_ ? 1.0 : 0.0;
   }
   double integral() const noexcept { return detail::pi * radius_ * radius_; }
+  double squared_norm() const noexcept { return integral(); }  // an indicator
   std::complex<double> coefficient(const Frequency<2>& k) const {
     if (k[0] == 0 && k[1] == 0) return integral();
     const double norm = std::hypot(static_cast<double>(k[0]), static_cast<double>(k[1]));

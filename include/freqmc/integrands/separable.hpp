@@ -60,6 +60,11 @@ class Separable {
                               2.0 * static_cast<double>(K) + 2.0 + (1u << dimension) + dimension);
   }
 
+  template <bool B = (has_squared_norm_v<Factors> && ...), std::enable_if_t<B, int> = 0>
+  double squared_norm() const {
+    return apply([](const auto& f, int) { return static_cast<double>(f.squared_norm()); }, 1.0);
+  }
+
   const std::tuple<Factors...>& factors() const noexcept { return factors_; }
 
  private:

@@ -37,6 +37,7 @@ class Box {
     return (a_ < b_ ? (t >= a_ && t < b_) : (t >= a_ || t < b_)) ? 1.0 : 0.0;
   }
   double integral() const noexcept { return length_; }
+  double squared_norm() const noexcept { return length_; }  // ∫ f² = ∫ f for an indicator
   std::complex<double> coefficient(const Frequency<1>& k) const {
     if (k[0] == 0) return length_;
     const double kd = static_cast<double>(k[0]);

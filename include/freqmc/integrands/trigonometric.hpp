@@ -96,6 +96,13 @@ class TrigonometricPolynomial {
     return tail == 0.0 ? 0.0 : detail::rounded_up(tail, 4);
   }
 
+  /// ∫ f² = mean² + 2 Σ_terms |f̂(k)|².
+  double squared_norm() const noexcept {
+    CompensatedSum s(mean_ * mean_);
+    for (const Term& t : terms_) s.add(2.0 * std::norm(t.coefficient));
+    return s.value();
+  }
+
   /// The largest ‖k‖∞ among the terms (0 for a constant).
   std::int64_t band() const noexcept { return by_norm_.empty() ? 0 : by_norm_.back().first; }
   /// Σ_k |f̂(k)|, which bounds |f| everywhere.

@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: MIT
+// freqmc/analysis/variance.hpp — the variance of an integrator from spectra, and measured.
+//
+// With I_N = Σ_k f̂(k) conj Ŝ(k), μ(k) = E Ŝ(k) and C(k, k') = E[(Ŝ(k) − μ(k))·conj(Ŝ(k') − μ(k'))]:
+//   E I_N − I = Σ_k f̂(k) conj μ(k) − f̂(0),
+//   Var[I_N]  = Σ_{k,k'} f̂(k) conj f̂(k') conj C(k, k').
+// For a stationary pattern (invariant in law under toroidal shifts: independent points,
+// or any pattern after a random Cranley–Patterson shift) C vanishes off the diagonal and
+//   Var[I_N] = Σ_k |f̂(k)|² C(k, k) = Σ_{k≠0} |f̂(k)|² E|Ŝ(k)|²   (DESIGN §3).
+// A jittered pattern of n strata per axis is not stationary: C(k, k') survives when
+// k − k' ∈ nZ^Dim, and the diagonal formula is then wrong. Each second-moment model
+// below says whether it is stationary and on which lattice its cross terms live, and
+// predicted_variance() uses the full form wherever the model is not stationary —
+// never the diagonal one silently.
+//
+// Models (closed forms, derived in the comments): PoissonMoments, JitteredMoments,
+// LatinHypercubeMoments, FixedPatternMoments (a deterministic pattern) and
+// ShiftedMoments<Model> (any model after a random toroidal shift). Each also bounds the
+// variance it gives a zero-mean function r by remainder_factor()·‖r‖², which bounds
+// what the band ‖k‖∞ ≤ K leaves out (see predicted_variance).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "freqmc/analysis/aliasing.hpp"
+#include "freqmc/core/concepts.hpp"
+#include "freqmc/core/frequency.hpp"
+#include "freqmc/core/statistics.hpp"
+#include "freqmc/core/summation.hpp"
+#include "freqmc/integrands/detail.hpp"
+#include "freqmc/spectrum/direct.hpp"
+
+namespace freqmc {
+namespace detail {
+
+/// φ(ν) = E e^{−2πiνu} for u uniform on [0, 1): (1 − e^{−2πiν})/(2πiν), 1 at ν = 0.
+inline std::complex<double> uniform_characteristic(double nu) noexcept {
+  if (nu == 0.0) return 1.0;
+  const std::complex<double> e = unit_phasor(nu);  // e^{−2πiν}
+  return (1.0 - e) / std::complex<double>(0.0, 2.0 * 3.14159265358979323846 * nu);
+}
+inline bool divides(std::int64_t n, std::int64_t k) noexcept { return k % n == 0; }
+
+}  // namespace detail
+
+/// Independent uniform points with weights 1/N: μ(k) = [k = 0], C(k, k) = 1/N (k ≠ 0).
+template <int Dim>
+struct PoissonMoments {
+  static constexpr int dimension = Dim;
+  std::size_t N;
+  bool stationary() const noexcept { return true; }
+  std::array<std::int64_t, Dim> period() const noexcept { return {}; }
+  std::complex<double> mean(const Frequency<Dim>& k) const noexcept { return max_norm<Dim>(k) == 0 ? 1.0 : 0.0; }
+  std::complex<double> covariance(const Frequency<Dim>& k, const Frequency<Dim>& l) const noexcept {
+    return k == l && max_norm<Dim>(k) != 0 ? 1.0 / static_cast<double>(N) : 0.0;
+  }
+  double remainder_factor() const noexcept { return 1.0 / static_cast<double>(N); }  // independent points
+  double max_mean_power() const noexcept { return 0.0; }                               // sup_{k≠0} |μ(k)|²
+};
+
+/// Jittered sampling of n strata per axis (N = n^Dim): with φ_D(k) = Π_j φ(k_j/n),
+///   μ(k) = φ_D(k)·[n | k],  C(k, k') = (1/N)·[n | k − k']·(φ_D(k − k') − φ_D(k)·conj φ_D(k'))
+/// (sum over cells of independent offsets; the cross terms need k ≡ k' mod n).
+template <int Dim>
+struct JitteredMoments {
+  static constexpr int dimension = Dim;
+  std::int64_t n;
+  bool stationary() const noexcept { return false; }
+  std::array<std::int64_t, Dim> period() const noexcept {
+    std::array<std::int64_t, Dim> p;
+    p.fill(n);
+    return p;
+  }
+  std::complex<double> phi(const Frequency<Dim>& k) const noexcept {
+    std::complex<double> v = 1.0;
+    for (auto kj : k) v *= detail::uniform_characteristic(static_cast<double>(kj) / static_cast<double>(n));
+    return v;
+  }
+  std::complex<double> mean(const Frequency<Dim>& k) const noexcept {
+    for (auto kj : k)
+      if (!detail::divides(n, kj)) return 0.0;
+    return phi(k);
+  }
+  std::complex<double> covariance(const Frequency<Dim>& k, const Frequency<Dim>& l) const noexcept {
+    Frequency<Dim> d;
+    for (int j = 0; j < Dim; ++j) {
+      d[j] = k[j] - l[j];
+      if (!detail::divides(n, d[j])) return 0.0;
+    }
+    return (phi(d) - phi(k) * std::conj(phi(l))) / cells();
+  }
+  double cells() const noexcept { return std::pow(static_cast<double>(n), Dim); }
+  /// Independent points, one per cell: Var(Σ r(x_c)/N) ≤ Σ_c E r(x_c)²/N² = ‖r‖²/N.
+  double remainder_factor() const noexcept { return 1.0 / cells(); }
+  double max_mean_power() const noexcept { return 0.0; }  // φ(m) = 0 at integers m ≠ 0
+};
+
+/// Latin hypercube sampling of N points: per axis the strata are a uniform random
+/// permutation, so a pair of distinct points sits in a uniform pair of distinct strata.
+/// With φ_a(k) = e^{−2πika/N} φ(k/N) the characteristic function of stratum a,
+///   μ(k) = Π_j φ(k_j/N)·[N | k_j],
+///   E[Ŝ(k) conj Ŝ(k')] = (1/N)[k = k'] + ((N−1)/N)·Π_j h(k_j, k'_j),
+///   h(k, k') = φ(k/N) conj φ(k'/N)·(N²[N | k][N | k'] − N[N | k − k'])/(N(N − 1)).
+template <int Dim>
+struct LatinHypercubeMoments {
+  static constexpr int dimension = Dim;
+  std::int64_t N;
+  bool stationary() const noexcept { return false; }
+  std::array<std::int64_t, Dim> period() const noexcept {
+    std::array<std::int64_t, Dim> p;
+    p.fill(N);
+    return p;
+  }
+  std::complex<double> mean(const Frequency<Dim>& k) const noexcept {
+    std::complex<double> v = 1.0;
+    for (auto kj : k) {
+      if (!detail::divides(N, kj)) return 0.0;
+      v *= detail::uniform_characteristic(static_cast<double>(kj) / static_cast<double>(N));
+    }
+    return v;
+  }
+  std::complex<double> covariance(const Frequency<Dim>& k, const Frequency<Dim>& l) const noexcept {
+    const double n = static_cast<double>(N);
+    std::complex<double> pair = 1.0;
+    for (int j = 0; j < Dim; ++j) {
+      const double both = detail::divides(N, k[j]) && detail::divides(N, l[j]) ? n * n : 0.0;
+      const double diff = detail::divides(N, k[j] - l[j]) ? n : 0.0;
+      if (both - diff == 0.0) {
+        pair = 0.0;
+        break;
+      }
+      pair *= detail::uniform_characteristic(static_cast<double>(k[j]) / n) *
+              std::conj(detail::uniform_characteristic(static_cast<double>(l[j]) / n)) * (both - diff) / (n * (n - 1.0));
+    }
+    const std::complex<double> second = (k == l ? 1.0 / n : 0.0) + (n - 1.0) / n * pair;
+    return second - mean(k) * std::conj(mean(l));
+  }
+  /// Var_LHS ≤ N/(N − 1)·Var_MC = ‖r‖²/(N − 1) (A. B. Owen, "Monte Carlo variance of
+  /// scrambled net quadrature", SIAM J. Numer. Anal. 34(5), 1997, for Latin hypercubes).
+  double remainder_factor() const noexcept { return 1.0 / (static_cast<double>(N) - 1.0); }
+  double max_mean_power() const noexcept { return 0.0; }
+};
+
+/// A deterministic pattern: μ(k) = Ŝ(k) (exact, on the grid it was made for), C = 0.
+template <int Dim>
+struct FixedPatternMoments {
+  static constexpr int dimension = Dim;
+  Spectrum<Dim> spectrum;
+  template <class Pattern>
+  FixedPatternMoments(const Pattern& p, const FrequencyGrid<Dim>& grid) : spectrum(direct_spectrum(p, grid)) {}
+  bool stationary() const noexcept { return true; }  // no randomness: no cross terms
+  std::array<std::int64_t, Dim> period() const noexcept { return {}; }
+  std::complex<double> mean(const Frequency<Dim>& k) const { return spectrum.at(k); }
+  std::complex<double> covariance(const Frequency<Dim>&, const Frequency<Dim>&) const noexcept { return 0.0; }
+  double remainder_factor() const noexcept { return 0.0; }  // deterministic
+  /// |Ŝ(k)|² ≤ (Σ|w_i|)² = Ŝ(0)² for positive weights (set for others).
+  double max_mean_power() const { return std::norm(spectrum[spectrum.grid().index(Frequency<Dim>{})]); }
+};
+
+/// Any model after a random toroidal shift u: Ŝ'(k) = e^{−2πik·u} Ŝ(k), so for k ≠ 0
+/// μ'(k) = 0 and C'(k, k') = [k = k']·E|Ŝ(k)|² = [k = k'](C(k, k) + |μ(k)|²); Ŝ'(0) = Ŝ(0).
+template <class Model>
+struct ShiftedMoments {
+  static constexpr int dimension = Model::dimension;
+  Model base;
+  bool stationary() const noexcept { return true; }
+  std::array<std::int64_t, dimension> period() const noexcept { return {}; }
+  std::complex<double> mean(const Frequency<dimension>& k) const {
+    return max_norm<dimension>(k) == 0 ? base.mean(k) : 0.0;
+  }
+  std::complex<double> covariance(const Frequency<dimension>& k, const Frequency<dimension>& l) const {
+    if (k != l) return 0.0;
+    if (max_norm<dimension>(k) == 0) return base.covariance(k, k);
+    return base.covariance(k, k) + std::norm(base.mean(k));
+  }
+  /// Var(R) = E_u Var(R | u) + Var_u E(R | u) ≤ (base factor + sup_{k≠0}|μ(k)|²)·‖r‖².
+  double remainder_factor() const { return base.remainder_factor() + base.max_mean_power(); }
+  double max_mean_power() const noexcept { return 0.0; }
+};
+
+/// The variance and bias of I_N predicted from spectra, over the frequencies of a grid.
+struct VariancePrediction {
+  double variance = 0.0;  // Var[I_N]
+  double bias = 0.0;      // E[I_N] − I
+  bool stationary = true; // true: Σ_k |f̂(k)|² C(k, k); false: the full form with cross terms
+  /// ≥ |√Var[I_N] − √variance|, what the band leaves out, when it is known.
+  std::optional<double> std_truncation_bound;
+  const char* form() const noexcept {
+    return stationary ? "stationary: sum over k of |f(k)|^2 C(k,k)"
+                      : "full second-moment form: cross terms C(k,k') for k - k' on the pattern's lattice";
+  }
+};
+
+/// Var[I_N] and E[I_N] − I for the integrand f and a pattern's second-moment model, over
+/// ‖k‖∞ ≤ K. What the band leaves out, R = Σ_i w_i r(x_i) for the high-pass r = f − S_K f,
+/// has Var R ≤ remainder_factor·‖r‖², ‖r‖² = Σ_{‖k‖∞>K}|f̂(k)|² (Parseval) = ‖f‖² −
+/// Σ_{‖k‖∞≤K}|f̂(k)|² when f knows ‖f‖², else at most (Σ_{‖k‖∞>K}|f̂(k)|)²; and by
+/// Minkowski |√Var[I_N] − √variance| ≤ √Var R. Cost: O(|grid|) for stationary models,
+/// O(|grid|·Π_j(2K/p_j + 1)) with cross terms on the lattice p (for jitter p = n).
+template <class Model, class F, int Dim = F::dimension>
+VariancePrediction predicted_variance(const Model& model, const F& f, const FrequencyGrid<Dim>& grid) {
+  detail::require_coefficients<F>();
+  static_assert(Model::dimension == Dim, "freqmc: the model and the integrand have different dimensions");
+  const Spectrum<Dim> fk = integrand_spectrum(f, grid);
+  const std::int64_t K = grid.bound();
+  VariancePrediction out;
+  out.stationary = model.stationary();
+  CompensatedSum variance, mean;
+  const auto period = model.period();
+  for (std::size_t a = 0; a < grid.size(); ++a) {
+    const Frequency<Dim> k = grid.frequency(a);
+    mean.add((fk[a] * std::conj(model.mean(k))).real());
+    if (fk[a] == 0.0) continue;
+    if (out.stationary) {
+      variance.add(std::norm(fk[a]) * model.covariance(k, k).real());
+      continue;
+    }
+    // k' = k + period ⊙ m for every m with k' in the grid.
+    Frequency<Dim> m, lo, hi;
+    for (int j = 0; j < Dim; ++j) {
+      lo[j] = -((k[j] + K) / period[j]);
+      hi[j] = (K - k[j]) / period[j];
+      m[j] = lo[j];
+    }
+    for (;;) {
+      Frequency<Dim> l;
+      for (int j = 0; j < Dim; ++j) l[j] = k[j] + period[j] * m[j];
+      const std::complex<double> fl = fk[grid.index(l)];
+      if (fl != 0.0) variance.add((fk[a] * std::conj(fl) * std::conj(model.covariance(k, l))).real());
+      int j = 0;
+      while (j < Dim && m[j] == hi[j]) m[j] = lo[j], ++j;
+      if (j == Dim) break;
+      ++m[j];
+    }
+  }
+  out.variance = std::max(variance.value(), 0.0);
+  out.bias = mean.value() - static_cast<double>(fk(Frequency<Dim>{}).real());
+  std::optional<double> high_pass;  // ≥ ‖r‖²
+  if constexpr (has_squared_norm_v<F>) {
+    CompensatedSum inside;
+    for (std::size_t a = 0; a < grid.size(); ++a) inside.add(std::norm(fk[a]));
+    const double norm = static_cast<double>(f.squared_norm());
+    // The difference of two nearly equal sums: allow their rounding, 8u·‖f‖².
+    high_pass = std::max(0.0, norm - inside.value()) + 8.0 * 0x1.0p-53 * norm;
+  } else if constexpr (has_tail_bound_v<F>) {
+    const double tail = static_cast<double>(f.tail_bound(K));
+    high_pass = tail * tail;
+  }
+  if (high_pass) out.std_truncation_bound = std::sqrt(model.remainder_factor() * *high_pass);
+  return out;
+}
+
+/// The measured statistics of the error I_N − I over realizations [first, first + count)
+/// of a generator: mean (the bias), variance and their standard errors, mergeable
+/// across shards (RunningMoments).
+template <class Generator, class F>
+RunningMoments measured_error(const Generator& generator, std::size_t N, const F& f, std::uint64_t first,
+                              std::uint64_t count) {
+  static_assert(is_pattern_generator_v<Generator>, "freqmc: measured_error needs a pattern generator G(N, realization)");
+  detail::require_integral<F>();
+  RunningMoments m;
+  for (std::uint64_t r = first; r < first + count; ++r) m.add(integration_error(generator(N, r), f));
+  return m;
+}
+
+}  // namespace freqmc

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: MIT
+// freqmc/integrands/sampled.hpp — the spectrum of an integrand that has no closed form.
+//
+// Sampled at the M^Dim points m/M of a regular grid (the trapezoid rule on the torus),
+//   f̂_M(k) = M^{−Dim} Σ_m f(m/M) e^{−2πi k·m/M} = Σ_{l ∈ Z^Dim} f̂(k + lM),
+// one real-to-complex FFT: exact for frequencies below M (the revised sampling theorem),
+// otherwise off by the aliases f̂(k + lM), l ≠ 0. Sampled evaluates f at two
+// resolutions, M and 2M, keeps the finer and reports max_{‖k‖∞≤K} |f̂_M(k) − f̂_{2M}(k)|:
+// an estimate of the coarser grid's aliasing, and so, for integrands whose spectrum
+// decays, an upper estimate of the finer one's. Discontinuous integrands alias slowly
+// (|f̂| ~ 1/|k|): the estimate says so.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "freqmc/core/error.hpp"
+#include "freqmc/core/frequency.hpp"
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/spectrum/fftw.hpp"
+
+namespace freqmc {
+namespace integrands {
+
+template <int Dim, class F>
+class Sampled {
+  static_assert(Dim >= 1 && Dim <= 3, "freqmc: sampled integrands are 1-, 2- or 3-dimensional");
+
+ public:
+  static constexpr int dimension = Dim;
+
+  /// The coefficients f̂(k), ‖k‖∞ ≤ K, from M^Dim and (2M)^Dim samples; M = 0 picks
+  /// 4(K + 1), even.
+  Sampled(F f, std::int64_t K, std::int64_t M = 0) : f_(std::move(f)), K_(K) {
+    if (K < 0) detail::fail("sampled integrand band K = ", K, " must be ≥ 0");
+    M_ = M != 0 ? M : 4 * (K + 1);
+    if (M_ <= 2 * K) detail::fail("sampled integrand needs M > 2K samples per axis; M = ", M_, ", K = ", K);
+    const auto coarse = transform(M_);
+    fine_ = transform(2 * M_);
+    const FrequencyGrid<Dim> grid(K);
+    for (std::size_t a = 0; a < grid.size(); ++a) {
+      const Frequency<Dim> k = grid.frequency(a);
+      aliasing_ = std::max(aliasing_, std::abs(lookup(coarse, M_, k) - lookup(fine_, 2 * M_, k)));
+    }
+  }
+
+  double operator()(const Point<Dim>& x) const { return f_(x); }
+
+  /// f̂(k) from the (2M)^Dim samples, for ‖k‖∞ ≤ K.
+  std::complex<double> coefficient(const Frequency<Dim>& k) const {
+    if (max_norm<Dim>(k) > K_) detail::fail("frequency ‖k‖∞ = ", max_norm<Dim>(k), " is beyond the sampled band K = ", K_);
+    return lookup(fine_, 2 * M_, k);
+  }
+  /// f̂(0) by the trapezoid rule on (2M)^Dim points.
+  double integral() const { return coefficient(Frequency<Dim>{}).real(); }
+
+  /// max_{‖k‖∞≤K} |f̂_M(k) − f̂_{2M}(k)|: the estimated aliasing of the sampling.
+  double aliasing_estimate() const noexcept { return aliasing_; }
+  std::int64_t band() const noexcept { return K_; }
+  std::int64_t samples_per_axis() const noexcept { return 2 * M_; }
+
+ private:
+  /// r2c of f on the M^Dim grid, scaled by M^{−Dim}; row-major with axis 0 contiguous.
+  std::vector<std::complex<double>> transform(std::int64_t M) const {
+    const auto plan = fftw::plan(fftw::Kind::real_to_complex, std::vector<int>(Dim, static_cast<int>(M)));
+    fftw::AlignedArray<double> values(plan->real_size());
+    fftw::AlignedArray<std::complex<double>> out(plan->complex_size());
+    const double scale = 1.0 / std::pow(static_cast<double>(M), Dim);
+    for (std::size_t flat = 0; flat < values.size(); ++flat) {
+      Point<Dim> x;
+      std::size_t rest = flat;
+      for (int j = 0; j < Dim; ++j) {
+        x[j] = static_cast<double>(rest % static_cast<std::size_t>(M)) / static_cast<double>(M);
+        rest /= static_cast<std::size_t>(M);
+      }
+      values[flat] = static_cast<double>(f_(x)) * scale;
+    }
+    plan->execute(values.data(), out.data());
+    return {out.data(), out.data() + out.size()};
+  }
+  /// The coefficient of k in an r2c output of M per axis (conj of −k for k_0 < 0).
+  static std::complex<double> lookup(const std::vector<std::complex<double>>& t, std::int64_t M, const Frequency<Dim>& k) {
+    const bool mirror = k[0] < 0;
+    std::int64_t index = 0;
+    for (int j = Dim - 1; j >= 0; --j) {
+      const std::int64_t kj = mirror ? -k[j] : k[j];
+      index = index * (j == 0 ? M / 2 + 1 : M) + (kj < 0 ? kj + M : kj);
+    }
+    const std::complex<double> v = t[static_cast<std::size_t>(index)];
+    return mirror ? std::conj(v) : v;
+  }
+
+  F f_;
+  std::int64_t K_, M_ = 0;
+  std::vector<std::complex<double>> fine_;
+  double aliasing_ = 0.0;
+};
+
+/// f (any callable of a Point<Dim>) with its spectrum for ‖k‖∞ ≤ K sampled by FFT.
+template <int Dim, class F>
+Sampled<Dim, F> sampled(F f, std::int64_t K, std::int64_t M = 0) {
+  return Sampled<Dim, F>(std::move(f), K, M);
+}
+
+}  // namespace integrands
+}  // namespace freqmc

@@ -1,0 +1,263 @@
+// SPDX-License-Identifier: MIT
+// analysis/power.hpp, analysis/variance.hpp, integrands/sampled.hpp.
+//
+// Statistical checks are z-tests with the stated family-wise α (Bonferroni); seeds are
+// fixed, so the suite is deterministic, and α is the chance that a correct
+// implementation fails for seeds drawn at random.
+#include <freqmc/analysis/power.hpp>
+#include <freqmc/analysis/variance.hpp>
+#include <freqmc/freqmc.hpp>
+#include <freqmc/integrands/sampled.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "oracle.hpp"
+
+using namespace freqmc;
+
+namespace {
+double sinc(double x) { return x == 0.0 ? 1.0 : std::sin(x) / x; }
+}  // namespace
+
+TEST_CASE("running moments: one pass, merged shards, and the textbook values", "[statistics]") {
+  RunningMoments all, a, b;
+  std::vector<double> xs;
+  for (int i = 0; i < 1000; ++i) xs.push_back(std::sin(0.7 * i) * 3.0 + 1e8);  // a large offset: no cancellation
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    all.add(xs[i]);
+    (i < 377 ? a : b).add(xs[i]);
+  }
+  a.merge(b);
+  oracle::LongSum s;
+  for (double x : xs) s.add(x);
+  const long double mean = s.value() / xs.size();
+  oracle::LongSum d2, d4;
+  for (double x : xs) {
+    d2.add((x - mean) * (x - mean));
+    d4.add((x - mean) * (x - mean) * (x - mean) * (x - mean));
+  }
+  const double var = static_cast<double>(d2.value() / (xs.size() - 1));
+  // Each update of the mean rounds once: at most n·u relative. Each value carries
+  // 1e8·2^-53 ≈ 1e-8 of rounding, which fixes the variance (≈ 4.5) to ~1e-8 relative
+  // and the fourth moment to ~2e-8.
+  CHECK(all.mean() == Approx(static_cast<double>(mean)).epsilon(1000 * 0x1.0p-53));
+  CHECK(all.variance() == Approx(var).epsilon(1e-8));
+  CHECK(a.variance() == Approx(all.variance()).epsilon(1e-8));
+  CHECK(a.fourth_moment() == Approx(static_cast<double>(d4.value() / xs.size())).epsilon(4e-8));
+  CHECK(a.count() == 1000);
+  // A serialized state restores the same accumulator.
+  const RunningMoments c = RunningMoments::from_state(a.state());
+  CHECK(c.variance() == a.variance());
+  CHECK(normal_quantile(0.05) == Approx(1.959963984540054).epsilon(1e-12));
+  CHECK(normal_quantile(1e-3) == Approx(3.290526731491926).epsilon(1e-12));
+}
+
+TEST_CASE("the analyzer recovers the closed-form expected power spectra", "[power][statistics]") {
+  // E P(k) with P = |Ŝ|²/Σw² = N|Ŝ|²: Poisson 1 for k ≠ 0; jitter 1 − sinc²(πk/N) in 1-D
+  // and 1 − Π_j sinc²(πk_j/n) in 2-D (DESIGN §3). Every frequency of each grid is tested
+  // at family-wise α = 1e-3: |z| < 4.56 for 2·(441 + 65) tests.
+  const double z = normal_quantile(1e-3 / (2.0 * (441 + 65)));
+  const auto poisson = expected_power(patterns::Poisson<2>{21}, 64, FrequencyGrid<2>(10), 0, 3000);
+  const auto jitter2 = expected_power(patterns::Jittered<2>{22}, 64, FrequencyGrid<2>(10), 0, 3000);
+  const auto jitter1 = expected_power(patterns::Jittered<1>{23}, 16, FrequencyGrid<1>(32), 0, 3000);
+  CHECK(poisson.realizations() == 3000);
+  for (std::size_t f = 0; f < poisson.grid().size(); ++f) {
+    const Frequency<2> k = poisson.grid().frequency(f);
+    if (max_norm<2>(k) == 0) continue;
+    const double jexpected = 1.0 - std::pow(sinc(M_PI * k[0] / 8.0) * sinc(M_PI * k[1] / 8.0), 2);
+    INFO("k = (" << k[0] << ", " << k[1] << ")");
+    CHECK(std::abs(poisson.mean(k) - 1.0) <= z * poisson.standard_error(k));
+    CHECK(std::abs(jitter2.mean(k) - jexpected) <= z * jitter2.standard_error(k) + 1e-13);
+  }
+  for (std::int64_t k = -32; k <= 32; ++k) {
+    if (k == 0) continue;
+    const double expected = 1.0 - std::pow(sinc(M_PI * k / 16.0), 2);
+    CHECK(std::abs(jitter1.mean({k}) - expected) <= z * jitter1.standard_error({k}) + 1e-13);
+  }
+}
+
+TEST_CASE("expected power spectra merge across shards and round-trip through files", "[power]") {
+  const FrequencyGrid<2> grid(6);
+  const patterns::Jittered<2> gen{5};
+  const auto whole = expected_power(gen, 36, grid, 0, 200);
+  auto first = expected_power(gen, 36, grid, 0, 70);
+  const auto second = expected_power(gen, 36, grid, 70, 130);
+  first.merge(second);
+  CHECK(first.realizations() == 200);
+  for (std::size_t f = 0; f < grid.size(); ++f) {
+    REQUIRE(first.moments(f).mean() == Approx(whole.moments(f).mean()).epsilon(1e-14));
+    REQUIRE(first.moments(f).variance() == Approx(whole.moments(f).variance()).epsilon(1e-12));
+  }
+  const std::string path = "freqmc_test_shard.txt";
+  whole.save(path);
+  const auto loaded = ExpectedPower<2>::load(path);
+  std::remove(path.c_str());
+  for (std::size_t f = 0; f < grid.size(); ++f) {
+    REQUIRE(loaded.moments(f).mean() == whole.moments(f).mean());
+    REQUIRE(loaded.moments(f).variance() == whole.moments(f).variance());
+  }
+  CHECK_THROWS_AS(ExpectedPower<3>::load("/nonexistent/shard"), freqmc::invalid_argument);
+  ExpectedPower<2> other{FrequencyGrid<2>(5)};
+  CHECK_THROWS_AS(other.merge(whole), freqmc::invalid_argument);
+}
+
+TEST_CASE("radial averages: white noise is flat at 1 with anisotropy −10·log10(M) dB", "[power]") {
+  // Over M = 400 realizations each E P(k) estimate has sd 1/√M (P is exponential for
+  // Poisson), so a ring of c frequencies (c/2 independent: P(−k) = P(k)) has mean
+  // 1 ± 1/√(cM/2) and variance/mean² ≈ 1/M: anisotropy −26 dB. Means at α = 1e-3.
+  const std::size_t M = 400;
+  const auto e = expected_power(patterns::Poisson<2>{31}, 256, FrequencyGrid<2>(32), 0, M);
+  const RadialProfile r = radial_average(e.mean(), 1.0);
+  CHECK(r.radius.size() == 32);
+  CHECK(r.radius[0] == 0.5);
+  const double z = normal_quantile(1e-3 / 32);
+  double ratio = 0.0;  // mean over rings of (ring variance)·M: 1 expected
+  int rings = 0;
+  for (std::size_t m = 3; m < r.radius.size(); ++m) {
+    INFO("ring " << m << ": mean " << r.mean[m] << ", anisotropy " << r.anisotropy[m] << " dB, count " << r.count[m]);
+    REQUIRE(r.count[m] >= 20);
+    CHECK(std::abs(r.mean[m] - 1.0) <= z / std::sqrt(0.5 * static_cast<double>(r.count[m] * M)));
+    if (r.count[m] >= 50) {
+      ratio += std::pow(10.0, r.anisotropy[m] / 10.0) * static_cast<double>(M);
+      ++rings;
+    }
+  }
+  // Each ring's variance/mean², times M, has relative sd √(2/(c/2 − 1)) ≤ 0.29 for c ≥ 50;
+  // averaged over ≥ 20 rings the sd is ≤ 0.065, and 0.25 is 3.8 of them.
+  REQUIRE(rings >= 20);
+  CHECK(std::abs(ratio / rings - 1.0) < 0.25);
+  // Jitter's low-frequency dip: the first rings far below white noise.
+  const RadialProfile j = radial_average(expected_power(patterns::Jittered<2>{32}, 256, FrequencyGrid<2>(32), 0, 50).mean());
+  CHECK(j.mean[0] < 0.05);
+  CHECK(j.mean[1] < 0.1);
+  // CSV output parses back.
+  std::ostringstream csv;
+  write_csv(csv, r);
+  CHECK(csv.str().rfind("radius,mean,anisotropy_db,count\n0.5,", 0) == 0);
+  std::ostringstream grid_csv;
+  write_csv(grid_csv, e.mean());
+  CHECK(grid_csv.str().rfind("k0,k1,power\n-32,-32,", 0) == 0);
+  CHECK_THROWS_AS(radial_average(e.mean(), 0.0), freqmc::invalid_argument);
+  CHECK_THROWS_AS(periodogram(SamplingPattern<1>(PointMatrix<1>::Constant(1, 2, 0.5), Eigen::VectorXd::Zero(2)),
+                              FrequencyGrid<1>(2)),
+                  freqmc::invalid_argument);
+}
+
+namespace {
+
+/// |measured − predicted| of the variance against the CI at normal quantile z and the
+/// prediction's truncation bound b on the standard deviation: |√v − √p| ≤ b gives
+/// |v − p| ≤ b(2√p + b).
+void check_variance(const char* what, const VariancePrediction& p, const RunningMoments& m, double z) {
+  const double b = p.std_truncation_bound.value_or(0.0);
+  INFO(what << ": predicted " << p.variance << " (" << p.form() << "), measured " << m.variance() << " ± "
+            << m.variance_standard_error() << ", truncation " << b);
+  CHECK(std::abs(m.variance() - p.variance) <= z * m.variance_standard_error() + b * (2.0 * std::sqrt(p.variance) + b));
+  CHECK(std::abs(m.mean() - p.bias) <= z * m.standard_error() + b);
+}
+
+}  // namespace
+
+TEST_CASE("predicted variance matches the measured one for every pattern and family", "[variance][statistics]") {
+  // 4000 realizations each; 14 pairs × 2 checks at family-wise α = 1e-3.
+  const double z = normal_quantile(1e-3 / 28);
+  const std::size_t R = 4000;
+  const auto gauss = integrands::Gaussian<2>::isotropic(Point<2>(0.3, 0.6), 0.1);
+  const integrands::Disk disk(Point<2>(0.42, 0.55), 0.3);
+  const auto trig2 = integrands::TrigonometricPolynomial<2>::random(6, 3, 0.2);
+  const auto gauss1 = integrands::Gaussian<1>::isotropic(Point<1>(0.7), 0.05);
+  const auto step = integrands::step(0.3141);
+  const auto trig1 = integrands::TrigonometricPolynomial<1>::random(20, 4, 0.0);
+  // The disk's band: wide for stationary models (cost O(|grid|)), narrower for the
+  // non-stationary ones (O(|grid|·(2K/n + 1)²)); the truncation bound covers the rest.
+  const FrequencyGrid<2> g2(40), g2_disk(400), g2_disk_cross(64);
+  const FrequencyGrid<1> g1(64), g1_step(20000);
+
+  check_variance("Poisson × Gaussian", predicted_variance(PoissonMoments<2>{16}, gauss, g2),
+                 measured_error(patterns::Poisson<2>{1}, 16, gauss, 0, R), z);
+  check_variance("Poisson × disk", predicted_variance(PoissonMoments<2>{16}, disk, g2_disk),
+                 measured_error(patterns::Poisson<2>{2}, 16, disk, 0, R), z);
+  check_variance("jitter × Gaussian", predicted_variance(JitteredMoments<2>{4}, gauss, g2),
+                 measured_error(patterns::Jittered<2>{3}, 16, gauss, 0, R), z);
+  check_variance("jitter × trigonometric", predicted_variance(JitteredMoments<2>{4}, trig2, g2),
+                 measured_error(patterns::Jittered<2>{4}, 16, trig2, 0, R), z);
+  check_variance("jitter × disk", predicted_variance(JitteredMoments<2>{4}, disk, g2_disk_cross),
+                 measured_error(patterns::Jittered<2>{5}, 16, disk, 0, R), z);
+  check_variance("jitter + shift × disk", predicted_variance(ShiftedMoments<JitteredMoments<2>>{{4}}, disk, g2_disk),
+                 measured_error(patterns::CranleyPatterson<patterns::Jittered<2>>{{6}, 7}, 16, disk, 0, R), z);
+  check_variance("jitter + shift × Gaussian", predicted_variance(ShiftedMoments<JitteredMoments<2>>{{4}}, gauss, g2),
+                 measured_error(patterns::CranleyPatterson<patterns::Jittered<2>>{{8}, 9}, 16, gauss, 0, R), z);
+  check_variance("Latin hypercube × Gaussian", predicted_variance(LatinHypercubeMoments<2>{16}, gauss, g2),
+                 measured_error(patterns::LatinHypercube<2>{10}, 16, gauss, 0, R), z);
+  check_variance("Latin hypercube × trigonometric", predicted_variance(LatinHypercubeMoments<2>{16}, trig2, g2),
+                 measured_error(patterns::LatinHypercube<2>{11}, 16, trig2, 0, R), z);
+  check_variance("regular + shift × Gaussian",
+                 predicted_variance(ShiftedMoments<FixedPatternMoments<2>>{{patterns::regular<2>(3), g2}}, gauss, g2),
+                 measured_error(patterns::CranleyPatterson<patterns::Regular<2>>{{}, 12}, 9, gauss, 0, R), z);
+  check_variance("regular + shift × step (1-D)",
+                 predicted_variance(ShiftedMoments<FixedPatternMoments<1>>{{patterns::regular<1>(8), g1_step}}, step, g1_step),
+                 measured_error(patterns::CranleyPatterson<patterns::Regular<1>>{{}, 13}, 8, step, 0, R), z);
+  check_variance("Simpson + shift × step (1-D)",
+                 predicted_variance(ShiftedMoments<FixedPatternMoments<1>>{{patterns::simpson(8), g1_step}}, step, g1_step),
+                 measured_error(patterns::CranleyPatterson<patterns::Simpson>{{}, 14}, 8, step, 0, R), z);
+  check_variance("Simpson + shift × Gaussian (1-D)",
+                 predicted_variance(ShiftedMoments<FixedPatternMoments<1>>{{patterns::simpson(8), g1}}, gauss1, g1),
+                 measured_error(patterns::CranleyPatterson<patterns::Simpson>{{}, 15}, 8, gauss1, 0, R), z);
+  check_variance("jitter × trigonometric (1-D)", predicted_variance(JitteredMoments<1>{8}, trig1, g1),
+                 measured_error(patterns::Jittered<1>{16}, 8, trig1, 0, R), z);
+}
+
+TEST_CASE("jitter's cross terms: the stationary formula would be visibly wrong", "[variance][statistics]") {
+  // f = cos(2π·3x) + cos(2π·11x) on 8 jittered strata: 3 ≡ 11 mod 8, so C(3, 11) ≠ 0.
+  // The full form matches the measurement; the diagonal Σ|f̂|² E|Ŝ|² misses by ~30 %,
+  // some 30 standard errors.
+  const integrands::TrigonometricPolynomial<1> f(0.0, {{{3}, {0.5, 0.0}}, {{11}, {0.5, 0.0}}});
+  const JitteredMoments<1> model{8};
+  const VariancePrediction full = predicted_variance(model, f, FrequencyGrid<1>(16));
+  CHECK_FALSE(full.stationary);
+  CHECK(std::string(full.form()).find("cross terms") != std::string::npos);
+  double diagonal = 0.0;
+  for (std::int64_t k = -16; k <= 16; ++k)
+    if (k != 0) diagonal += std::norm(f.coefficient({k})) * (model.covariance({k}, {k}).real() + std::norm(model.mean({k})));
+  const RunningMoments m = measured_error(patterns::Jittered<1>{17}, 8, f, 0, 20000);
+  const double z = normal_quantile(1e-3);
+  INFO("full " << full.variance << ", diagonal " << diagonal << ", measured " << m.variance() << " ± "
+               << m.variance_standard_error());
+  CHECK(std::abs(m.variance() - full.variance) <= z * m.variance_standard_error());
+  CHECK(std::abs(m.variance() - diagonal) > 10.0 * m.variance_standard_error());
+  // With a random shift the pattern is stationary and the diagonal form is the right one.
+  const VariancePrediction shifted = predicted_variance(ShiftedMoments<JitteredMoments<1>>{model}, f, FrequencyGrid<1>(16));
+  CHECK(shifted.stationary);
+  CHECK(shifted.variance == Approx(diagonal).epsilon(1e-12));
+}
+
+TEST_CASE("a sampled Gaussian's coefficients match the closed form within the estimate", "[sampled]") {
+  const auto g = integrands::Gaussian<2>::isotropic(Point<2>(0.4, 0.7), 0.08);
+  // M = 22: coarse enough to alias visibly, f̂(10 − 22) ~ 0.04·e^{−2π²σ²·144} ≈ 5e-10.
+  const auto s = integrands::sampled<2>([&g](const Point<2>& x) { return g(x); }, 10, 22);
+  CHECK(s.aliasing_estimate() > 1e-11);
+  double worst = 0.0;
+  for (std::size_t a = 0; a < FrequencyGrid<2>(10).size(); ++a) {
+    const auto k = FrequencyGrid<2>(10).frequency(a);
+    worst = std::max(worst, std::abs(s.coefficient(k) - g.coefficient(k)));
+  }
+  // The finer (44-point) grid's error is below the coarser's estimate, plus rounding.
+  CHECK(worst <= s.aliasing_estimate() + 1e-15);
+  CHECK(s.integral() == Approx(g.integral()).epsilon(1e-12));
+  // A step aliases slowly: the estimate is large, as it should be.
+  const auto st = integrands::sampled<1>([](const Point<1>& x) { return x[0] >= 0.3 ? 1.0 : 0.0; }, 20);
+  CHECK(st.aliasing_estimate() > 1e-3);
+  CHECK_THROWS_AS(s.coefficient({11, 0}), freqmc::invalid_argument);
+  CHECK_THROWS_AS(integrands::sampled<1>([](const Point<1>&) { return 1.0; }, 10, 20), freqmc::invalid_argument);
+  // A sampled integrand has coefficients: it works in the aliasing analysis.
+  const auto p = patterns::Jittered<2>{1}(64, 0);
+  const AliasingError e = aliasing_error(p, s, FrequencyGrid<2>(10));
+  // Truncation (g's tail beyond K = 10) plus the sampled coefficients' error on 441 of them.
+  CHECK(std::abs(e.value - integration_error(p, g)) <= g.tail_bound(10) + 441 * s.aliasing_estimate() + 1e-13);
+}
