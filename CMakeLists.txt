@@ -27,6 +27,13 @@ if(TARGET FFTW3::fftw3)
   add_library(freqmc_fftw INTERFACE)
   add_library(freqmc::fftw ALIAS freqmc_fftw)
   target_link_libraries(freqmc_fftw INTERFACE freqmc FFTW3::fftw3)
+  if(TARGET FFTW3::fftw3_threads)
+    # The same with libfftw3_threads: freqmc then makes FFTW's planner thread-safe itself.
+    add_library(freqmc_fftw_threads INTERFACE)
+    add_library(freqmc::fftw_threads ALIAS freqmc_fftw_threads)
+    target_link_libraries(freqmc_fftw_threads INTERFACE freqmc_fftw FFTW3::fftw3_threads)
+    target_compile_definitions(freqmc_fftw_threads INTERFACE FREQMC_FFTW_THREADS)
+  endif()
 endif()
 
 if(FREQMC_INSTALL)

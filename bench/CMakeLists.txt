@@ -7,6 +7,9 @@ target_compile_options(bench_direct_spectrum PRIVATE -O3 -march=native -DNDEBUG
   $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)  # Eigen's AVX-512 intrinsics under GCC 12
 
 if(TARGET freqmc::fftw)
+  add_executable(bench_fast_spectrum bench_fast_spectrum.cpp)
+  target_link_libraries(bench_fast_spectrum PRIVATE freqmc::fftw freqmc_project_options benchmark::benchmark)
+  target_compile_options(bench_fast_spectrum PRIVATE -O3 -march=native -DNDEBUG $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   # The freqmc side of compare_nufft.py, with OpenMP when available (OMP_NUM_THREADS).
   find_package(OpenMP)
   add_executable(nufft_driver nufft_driver.cpp)

@@ -25,6 +25,12 @@ foreach(name IN LISTS FREQMC_TESTS)
   endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
 endforeach()
+# The FFT tests again with libfftw3_threads: planning through fftw_make_planner_thread_safe.
+if(TARGET freqmc::fftw_threads)
+  add_executable(test_fftw_threads test_fftw.cpp)
+  target_link_libraries(test_fftw_threads PRIVATE freqmc::fftw_threads freqmc_project_options Catch2::Catch2WithMain)
+  catch_discover_tests(test_fftw_threads TEST_PREFIX "test_fftw_threads: " PROPERTIES TIMEOUT 600)
+endif()
 
 # Misuse must not compile, and must say what to add: build each file of
 # compile_fail/ and expect its message (the first line of the file, after "// expect: ").
