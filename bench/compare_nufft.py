@@ -56,12 +56,15 @@ def main():
     parser.add_argument("--reps", type=int, default=5)
     parser.add_argument("--quick", action="store_true", help="N/10 points, for a smoke test")
     parser.add_argument("--json", default=None)
+    parser.add_argument("--dims", type=int, nargs="+", default=[1, 2, 3], help="only these dimensions")
     args = parser.parse_args()
 
     rng = np.random.default_rng(2026)
     rows = []
     work = tempfile.mkdtemp(prefix="freqmc_nufft_")
     for d, N, M in CASES:
+        if d not in args.dims:
+            continue
         if args.quick:
             N //= 10
         K = M // 2

@@ -60,10 +60,10 @@ struct SpreadParameters {
 /// The cost model (nanoseconds), fitted to timings of N = 10^6 points at every
 /// tabulated σ (1-D 10^5 modes, 2-D 512², 3-D 64³; an AVX-512 Xeon, -O3 -march=native,
 /// one thread): per point, sorting and taps; per Horner step across 4 taps; per kernel
-/// row touched (a cache-bound cost: 1 ns in 2-D, 2.5 ns in 3-D's larger buffers); per
-/// 4 taps of a row; FFTW's r2c per cell per log2(cells).
+/// row touched (a cache-bound cost: 1 ns in 2-D, 1.35 ns in 3-D); per 4 taps of a row;
+/// FFTW's r2c per cell per log2(cells).
 struct SpreadCosts {
-  double per_point = 15.0, polynomial_step = 0.1, row[3] = {0.0, 1.0, 2.5}, row_quad = 0.25,
+  double per_point = 15.0, polynomial_step = 0.1, row[3] = {0.0, 1.0, 1.35}, row_quad = 0.25,
          fft_cell_log = 0.3;
 };
 
@@ -139,26 +139,32 @@ struct SpreadLayout {
   std::int64_t halo = 0;         // H: padded coordinate = l + H on the axes < Dim − 1
   std::int64_t padded = 0;       // n + 2H + lanes: the padded extent of those axes
   std::int64_t groups = 0, buckets = 0, slabs = 0;
-  /// A bucket is `rows_per_bucket` rows of the last axis (a row group) and, in 3-D,
-  /// `rows_per_sub_bucket` rows of axis 1 within them: the part of the slab buffer its
-  /// points touch stays in a few hundred kilobytes.
-  static constexpr std::int64_t rows_per_bucket = Dim == 1 ? 512 : Dim == 2 ? 8 : 1;
-  static constexpr std::int64_t rows_per_sub_bucket = 16;
+  /// A bucket is `rows_per_bucket` rows of the last axis (a row group) and, in 3-D, a
+  /// cube of that many cells: consecutive points then overlap in the buffer, whose
+  /// part a bucket touches (≈ (8 + W)³ cells in 3-D) stays near the L1 cache.
+  static constexpr std::int64_t rows_per_bucket = Dim == 1 ? 512 : 8;
+  std::int64_t cube_side = 1;    // 3-D: cubes per axis of the padded coordinates
   std::int64_t sub_buckets = 1;  // buckets per row group
 
   SpreadLayout(std::int64_t n_, int width_, int lanes_) : n(n_), width(width_), lanes(lanes_) {
     halo = width / 2 + 1;
     padded = n + 2 * halo + lanes;
     groups = (n + rows_per_bucket - 1) / rows_per_bucket;
-    if constexpr (Dim == 3) sub_buckets = (padded + rows_per_sub_bucket - 1) / rows_per_sub_bucket;
+    if constexpr (Dim == 3) {
+      cube_side = (padded + rows_per_bucket - 1) / rows_per_bucket;
+      sub_buckets = cube_side * cube_side;
+    }
     buckets = groups * sub_buckets;
     // A fixed number of slabs (a function of the sizes only), each of whole row groups.
-    slabs = std::max<std::int64_t>(1, std::min<std::int64_t>({16, groups, n / (4 * (width + 4))}));
+    slabs = std::max<std::int64_t>(1, std::min<std::int64_t>({16, groups, n / (2 * (width + 4))}));
   }
   std::int64_t slab_first_bucket(std::int64_t s) const noexcept { return s * groups / slabs * sub_buckets; }
-  /// The bucket of a point from its (wrapped) last-axis row and, in 3-D, its padded axis-1 row.
-  std::int64_t bucket_of(std::int64_t row, std::int64_t padded_row1) const noexcept {
-    return row / rows_per_bucket * sub_buckets + (Dim == 3 ? padded_row1 / rows_per_sub_bucket : 0);
+  /// The bucket of a point from its (wrapped) last-axis row and, in 3-D, its padded
+  /// coordinates on axes 1 and 0.
+  std::int64_t bucket_of(std::int64_t row, std::int64_t padded1, std::int64_t padded0) const noexcept {
+    std::int64_t b = row / rows_per_bucket * sub_buckets;
+    if constexpr (Dim == 3) b += padded1 / rows_per_bucket * cube_side + padded0 / rows_per_bucket;
+    return b;
   }
   /// The row of the last axis where a point's taps start: its leftmost tap l ∈
   /// [−W/2, n] wrapped into [0, n).
@@ -186,9 +192,12 @@ void sort_by_bucket(const View& pattern, const SpreadLayout<Dim>& layout, Sorted
   out.bucket_start.assign(static_cast<std::size_t>(layout.buckets) + 1, 0);
   for (std::size_t i = 0; i < N; ++i) {
     const Tap t = leftmost_tap(pattern.coordinate(Dim - 1, i), n, half);
-    std::int64_t row1 = 0;
-    if constexpr (Dim == 3) row1 = leftmost_tap(pattern.coordinate(1, i), n, half).left + layout.halo;
-    out.bucket[i] = static_cast<std::uint32_t>(layout.bucket_of(layout.wrap_row(t.left), row1));
+    std::int64_t c1 = 0, c0 = 0;
+    if constexpr (Dim == 3) {
+      c1 = leftmost_tap(pattern.coordinate(1, i), n, half).left + layout.halo;
+      c0 = leftmost_tap(pattern.coordinate(0, i), n, half).left + layout.halo;
+    }
+    out.bucket[i] = static_cast<std::uint32_t>(layout.bucket_of(layout.wrap_row(t.left), c1, c0));
     ++out.bucket_start[out.bucket[i] + 1];
   }
   for (std::size_t b = 1; b < out.bucket_start.size(); ++b) out.bucket_start[b] += out.bucket_start[b - 1];
