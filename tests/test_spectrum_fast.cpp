@@ -175,6 +175,12 @@ TEST_CASE("fast spectra are Hermitian, and a plan serves many patterns and threa
     const auto k = grid.frequency(f);
     REQUIRE(alone[0]({-k[0], -k[1]}) == std::conj(alone[0][f]));
   }
+  // A plan measured by FFTW gives the same spectrum up to FFT rounding.
+  FastSpectrum<2>::Options measured;
+  measured.rigor = fftw::Rigor::measure;
+  const FastSpectrum<2> tuned(grid, 1e-10, 2000, measured);
+  const Spectrum<2> again = tuned(patterns[0]);
+  for (std::size_t f = 0; f < grid.size(); ++f) REQUIRE(std::abs(again[f] - alone[0][f]) <= 1e-13);
   // Eight threads at once on the same plan: the same bits as one at a time.
   std::vector<Spectrum<2>> together(patterns.size(), Spectrum<2>(grid));
   std::vector<std::thread> threads;

@@ -2,7 +2,9 @@
 // freqmc/spectrum/fast.hpp — the fast evaluator: a type-1 non-uniform FFT of a
 // weighted-Dirac pattern, Ŝ(k) = Σ_i w_i e^{−2πi k·x_i} on a FrequencyGrid, to a
 // requested accuracy
-//   |Ŝ_fast(k) − Ŝ(k)| ≤ tol · Σ_i |w_i|  for every k,  tol ∈ [1e-14, 1e-2].
+//   |Ŝ_fast(k) − Ŝ(k)| ≤ tol · Σ_i |w_i|  for every k,  tol ∈ [1e-14, 1e-2],
+// guaranteed by an a-priori bound; a plan refuses a tolerance its best kernel does not
+// reach (below ≈ 10^-13), and spectrum() then uses the exact evaluator.
 //
 // 1. Spread: b[m] = Σ_i w_i Π_j φ(n x_ij − m_j) on a fine grid of n = σ(2K+1)+ cells per
 //    axis, in the torus' own period-1 coordinates (grid position t = x·n, split exactly
@@ -13,13 +15,15 @@
 //    complex transforms general NUFFT libraries run), planned once per size.
 // 3. Deconvolve: Ŝ(k) = B(k) / Π_j φ̂(k_j/n); negative k_0 from Ŝ(−k) = conj Ŝ(k).
 //
-// Points are bucket-sorted by their row along the last axis, and spread slab by slab
-// into private buffers that are then added in slab order. The slabs are a function
-// of the sizes only, so the result is the same for any number of OpenMP threads.
+// Points are bucket-sorted (blocks of rows along the last axis; cubes of 8³ cells in
+// 3-D), so that a bucket's footprint stays in cache, and spread slab by slab into
+// private buffers then added in slab order. The slabs are a function of the sizes
+// only, so the result is the same for any number of OpenMP threads.
 //
-// The plan (FastSpectrum) chooses W and σ from the tolerance and the expected number
-// of points (kernel.hpp's error model and cost model) and is reused across patterns
-// and threads: making it computes the deconvolution factors and the FFT plan once.
+// The plan (FastSpectrum) chooses W and σ from the tolerance (the bounds of
+// kernel_table.hpp) and the expected number of points (a cost model fitted to
+// measurements), and is reused across patterns and threads: making it computes the
+// deconvolution factors and the FFT plan once.
 #pragma once
 
 #include <algorithm>
@@ -362,6 +366,9 @@ class FastSpectrum {
   struct Options {
     /// Upsampling factor σ, one of 1.25, 1.5, 2, 2.5, 3; 0 lets the cost model choose.
     double upsampling = 0.0;
+    /// How hard FFTW plans the transform (measure pays off when a plan serves many
+    /// patterns; wisdom_only uses imported wisdom, see fftw::import_wisdom).
+    fftw::Rigor rigor = fftw::Rigor::estimate;
   };
 
   /// `points` is the expected N, for the cost model (0: assume N = grid size).
@@ -384,7 +391,7 @@ class FastSpectrum {
     std::vector<int> dims(Dim, static_cast<int>(params_.fine));
     detail::check_allocation(static_cast<std::size_t>(std::pow(static_cast<double>(params_.fine), Dim)),
                              sizeof(double) * 3, "the fast evaluator's fine grid");
-    plan_ = fftw::plan(fftw::Kind::real_to_complex, dims);
+    plan_ = fftw::plan(fftw::Kind::real_to_complex, dims, options.rigor);
   }
 
   const FrequencyGrid<Dim>& grid() const noexcept { return grid_; }

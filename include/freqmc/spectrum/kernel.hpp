@@ -7,8 +7,10 @@
 // semicircle' kernel", SIAM J. Sci. Comput. 41(5), 2019), made continuous at its edge:
 //   φ(z) = (e^{β(√(1 − (2z/W)²) − 1)} − e^{−β}) / (1 − e^{−β}),  |z| < W/2  (z in cells).
 // The plain ES kernel jumps by e^{−β} there; measured with the error model below,
-// both are equally accurate at every (W, σ), but the continuous one is fitted by
-// polynomials to ~1 % of the method's error where the jump stops the fit at e^{−β}.
+// both are equally accurate at every (W, σ). Either behaves like β e^{−β}·√(distance)
+// at the edge, which limits the polynomial fit of the outermost taps; what the fit adds
+// is tabulated beside the kernel's error and counted in the bound (at W = 12–15 it is
+// of the same order as the kernel's own error).
 //
 // Error model (exact for one point). A point at grid position t, spread on a grid of
 // n cells, contributes Σ_m φ(t − m) e^{−2πi k m/n} to the FFT; divided by φ̂(k/n) this is
