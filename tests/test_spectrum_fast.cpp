@@ -2,15 +2,18 @@
 // spectrum/fast.hpp: the non-uniform FFT against the exact evaluator.
 //
 // Contract: |Ŝ_fast(k) − Ŝ(k)| ≤ tol · Σ_i|w_i| for every k of the grid, tol ∈ [1e-14,
-// 1e-2]. The reference (direct_spectrum, within 1e-13·Σ|w_i|, measured ~1e-17) is far
-// more accurate than every tolerance tested against it except 1e-14, where its own
-// worst-case error is added to the allowance.
+// 1e-2]. References: the long-double oracle (tests/oracle.hpp, phases exact, error
+// ≈ 2^-64 relative per term: 10^-16 of the smallest tolerance) for small patterns,
+// closed forms for the large crowded ones, and the exact evaluator (within
+// kDirectAccuracy = 1e-13·Σ|w_i|, added to the allowance) where neither is practical.
 #include <freqmc/freqmc.hpp>
 #include <freqmc/spectrum/spectrum.hpp>
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -64,7 +67,8 @@ void check_contract(std::int64_t K, std::size_t n) {
   const FrequencyGrid<Dim> grid(K);
   for (Points kind : {Points::uniform, Points::seams, Points::clustered, Points::single}) {
     const auto p = hard_points<Dim>(kind, n, 7);
-    const Spectrum<Dim> exact = direct_spectrum(p, grid);
+    Spectrum<Dim> exact(grid);
+    for (std::size_t f = 0; f < grid.size(); ++f) exact[f] = oracle::spectrum<Dim>(p, grid.frequency(f));
     const double mass = oracle::mass(p);
     for (double tol : {1e-2, 1e-4, 1e-6, 1e-9, 1e-12, 1e-14}) {
       const char* names[] = {"uniform", "seams", "clustered", "single"};
@@ -76,8 +80,7 @@ void check_contract(std::int64_t K, std::size_t n) {
         std::printf("  %d-D  K=%-4lld %-9s tol %.0e: W=%2d σ=%.2f  bound %.1e  error %.1e\n", Dim,
                     static_cast<long long>(K), names[static_cast<int>(kind)], tol, plan.width(), plan.upsampling(),
                     plan.error_bound(), err);
-        CHECK(plan.error_bound() <= tol);
-        CHECK(err <= tol + detail::kDirectAccuracy);
+        CHECK(err <= tol);
       } catch (const freqmc::invalid_argument& e) {
         reachable = false;
         std::printf("  %d-D  K=%-4lld %-9s tol %.0e: refused (%s)\n", Dim, static_cast<long long>(K),
@@ -105,6 +108,76 @@ TEST_CASE("the fast evaluator keeps |error| ≤ tol·Σ|w| on hard inputs, 2-D",
 TEST_CASE("the fast evaluator keeps |error| ≤ tol·Σ|w| on hard inputs, 3-D", "[fast]") {
   check_contract<3>(6, 300);
   check_contract<3>(9, 300);
+}
+
+namespace {
+
+/// A crowded pattern with a closed-form spectrum: on axis j, m_j points c_j + i·h_j
+/// (h_j = ulp(c_j), every coordinate exact), all of them in one cell of the fine grid;
+/// the pattern's default weights, all w = fl(1/N), so Ŝ(k) = w·Π_j Ŝ_j(k_j) with
+/// Ŝ_j(k) = e^{−2πikc} e^{−iπk(m−1)h} sin(πkmh)/sin(πkh),
+/// evaluated in long double (k·c is exact; relative error ≈ 10^-18).
+template <int Dim>
+struct LatticeCluster {
+  std::array<double, Dim> c;
+  std::array<std::size_t, Dim> m;
+
+  SamplingPattern<Dim> pattern() const {
+    std::size_t N = 1;
+    for (std::size_t mj : m) N *= mj;
+    PointMatrix<Dim> x(Dim, static_cast<Eigen::Index>(N));
+    for (std::size_t i = 0; i < N; ++i) {
+      std::size_t rest = i;
+      for (int j = 0; j < Dim; ++j) {
+        const double h = std::nextafter(c[j], 2.0) - c[j];
+        x(j, static_cast<Eigen::Index>(i)) = c[j] + static_cast<double>(rest % m[j]) * h;
+        rest /= m[j];
+      }
+    }
+    return SamplingPattern<Dim>(std::move(x));
+  }
+  std::complex<double> spectrum(const Frequency<Dim>& k, double weight) const {
+    std::complex<long double> s = weight;
+    for (int j = 0; j < Dim; ++j) {
+      const long double h = std::nextafter(c[j], 2.0) - c[j], kj = static_cast<long double>(k[j]);
+      const long double mj = static_cast<long double>(m[j]);
+      const long double turn = kj * c[j] - std::floor(kj * c[j]);
+      const long double amplitude =
+          k[j] == 0 ? mj : std::sin(oracle::kPi * kj * mj * h) / std::sin(oracle::kPi * kj * h);
+      const long double phase = -2.0L * oracle::kPi * turn - oracle::kPi * kj * (mj - 1.0L) * h;
+      s *= std::complex<long double>(amplitude * std::cos(phase), amplitude * std::sin(phase));
+    }
+    return {static_cast<double>(s.real()), static_cast<double>(s.imag())};
+  }
+};
+
+/// Millions of points in one cell: the rounding of their sum must not grow with N
+/// (DESIGN §4). A plain sum of 10^7 kernel values in one double errs by up to
+/// N·u ≈ 10^-9 (6·10^-13 relative measured at 1-D, 10^7 points): above these tolerances.
+template <int Dim>
+void check_crowded(const LatticeCluster<Dim>& cluster, std::int64_t K, std::initializer_list<double> tolerances) {
+  const auto p = cluster.pattern();
+  const FrequencyGrid<Dim> grid(K);
+  for (double tol : tolerances) {
+    const FastSpectrum<Dim> plan(grid, tol, p.size());
+    const Spectrum<Dim> fast = plan(p);
+    double worst = 0.0;
+    for (std::size_t f = 0; f < grid.size(); ++f)
+      worst = std::max(worst, std::abs(fast[f] - cluster.spectrum(grid.frequency(f), p.weight(0))));
+    const double err = worst / oracle::mass(p);
+    std::printf("  crowded %d-D, N = %zu, K = %lld, tol %.0e: W = %d, error %.1e\n", Dim, p.size(),
+                static_cast<long long>(K), tol, plan.width(), err);
+    INFO(Dim << "-D, N = " << p.size() << ", tol " << tol << ": error " << err);
+    CHECK(err <= tol);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the fast evaluator's rounding does not grow with the points per cell", "[fast][crowded]") {
+  check_crowded<1>({{{0.25}}, {{10000000}}}, 20, {2e-13, 1e-12});
+  check_crowded<2>({{{0.625, 0.375}}, {{1500, 1000}}}, 12, {1e-12, 1e-9});
+  check_crowded<3>({{{0.75, 0.3, 0.55}}, {{160, 160, 160}}}, 5, {1e-12});
 }
 
 TEST_CASE("the kernel error table bounds the one-point error at random (ξ, δ)", "[fast][kernel]") {

@@ -302,20 +302,79 @@ void fold_slab(const double* buffer, std::int64_t s, const SpreadLayout<Dim>& la
   }
 }
 
+/// One slab's buffers: the sum, and for crowded slabs a chunk and the compensation.
+struct SlabBuffers {
+  std::vector<double> sum, chunk, correction;
+};
+
 /// What one evaluation needs besides the plan, kept for the next one (no page faults).
 template <int Dim>
 struct SpreadWorkspace {
   SortedPoints<Dim> sorted;
-  std::vector<std::vector<double>> buffers;  // one per slab
+  std::vector<SlabBuffers> buffers;  // one per slab
   fftw::AlignedArray<double> fine;
   fftw::AlignedArray<std::complex<double>> transformed;
 };
 
+/// Rounding must not grow with N (DESIGN §4): clustered points would otherwise add up
+/// millions of terms in one cell (10^7 points in one cell: 2·10^-12 relative, measured).
+/// A slab is spread plainly when no cell can receive more than kPlainContributions
+/// terms (bounded by its busiest bucket × the buckets covering a cell; rounding then
+/// typically √m·u ≤ 3·10^-14, below the least tolerance). Otherwise chunks of at most
+/// kChunkPoints points are spread into a scratch buffer and merged by compensated sums.
+inline constexpr std::size_t kPlainContributions = 65536;
+inline constexpr std::size_t kChunkPoints = 4096;
+
+/// The part of a slab buffer the points of bucket b can touch: last-axis rows [r0, r1),
+/// and on the padded axes cells [y0, y1) × [x0, x1) (3-D) or the whole padded width.
+struct Footprint {
+  std::int64_t r0, r1, y0, y1, x0, x1;
+};
+template <int Dim>
+Footprint footprint(const SpreadLayout<Dim>& layout, std::int64_t b, std::int64_t row0, std::int64_t rows) {
+  const std::int64_t P = layout.padded, step = SpreadLayout<Dim>::rows_per_bucket;
+  Footprint f{};
+  f.r0 = layout.bucket_row(b) - row0;
+  f.r1 = std::min(rows, f.r0 + step + layout.width + (Dim == 1 ? layout.lanes : 0));
+  f.y0 = 0, f.y1 = Dim == 3 ? P : 1;
+  f.x0 = 0, f.x1 = Dim == 1 ? 1 : P;
+  if constexpr (Dim == 3) {
+    const std::int64_t within = b % layout.sub_buckets;
+    f.y0 = within / layout.cube_side * step;
+    f.y1 = std::min(P, f.y0 + step + layout.width);
+    f.x0 = within % layout.cube_side * step;
+    f.x1 = std::min(P, f.x0 + step + layout.width + layout.lanes);
+  }
+  return f;
+}
+
+/// sum += chunk (Neumaier, the rounding kept in correction) over the footprint, and
+/// chunk = 0 there.
+template <int Dim>
+void merge_footprint(const Footprint& f, const SpreadLayout<Dim>& layout, double* chunk, double* sum,
+                     double* correction) {
+  const std::int64_t row = layout.row_cells(), P = layout.padded;
+  for (std::int64_t r = f.r0; r < f.r1; ++r)
+    for (std::int64_t y = f.y0; y < f.y1; ++y) {
+      const std::int64_t start = r * row + (Dim == 3 ? y * P : 0) + f.x0, end = start + (f.x1 - f.x0);
+      for (std::int64_t c = start; c < end; ++c) {
+        const double s = sum[c], x = chunk[c], t = s + x;
+        correction[c] += std::abs(s) >= std::abs(x) ? (s - t) + x : (x - t) + s;
+        sum[c] = t;
+        chunk[c] = 0.0;
+      }
+    }
+}
+
 template <int Dim, int W>
 void spread_all(const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout, const KernelPolynomials& poly,
-                std::vector<std::vector<double>>& buffers, double* grid) {
+                std::vector<SlabBuffers>& buffers, double* grid) {
   constexpr int Lanes = (W + 3) / 4 * 4;
   const std::int64_t slabs = layout.slabs;
+  // A cell sees the points of the buckets whose footprints cover it: at most
+  // (1 + ⌈W/step⌉) along each bucketed axis.
+  const std::int64_t reach = 1 + (W + SpreadLayout<Dim>::rows_per_bucket - 1) / SpreadLayout<Dim>::rows_per_bucket;
+  const std::int64_t overlap = Dim == 3 ? reach * reach * reach : reach;
   buffers.resize(static_cast<std::size_t>(slabs));
   std::exception_ptr error;
 #if defined(_OPENMP)
@@ -323,12 +382,36 @@ void spread_all(const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout, c
 #endif
   for (std::int64_t s = 0; s < slabs; ++s) {
     try {
-      auto& buffer = buffers[static_cast<std::size_t>(s)];
-      buffer.assign(static_cast<std::size_t>(layout.slab_rows(s) * layout.row_cells()) + Lanes, 0.0);
-      const std::int64_t b0 = layout.slab_first_bucket(s), b1 = layout.slab_first_bucket(s + 1);
-      spread_slab<Dim, W, Lanes>(pts, pts.bucket_start[static_cast<std::size_t>(b0)],
-                                 pts.bucket_start[static_cast<std::size_t>(b1)], layout.bucket_row(b0), layout, poly,
-                                 buffer.data());
+      SlabBuffers& slab = buffers[static_cast<std::size_t>(s)];
+      std::vector<double>& buffer = slab.sum;
+      const std::int64_t rows = layout.slab_rows(s);
+      const auto cells = static_cast<std::size_t>(rows * layout.row_cells()) + Lanes;
+      buffer.assign(cells, 0.0);
+      const std::int64_t b0 = layout.slab_first_bucket(s), b1 = layout.slab_first_bucket(s + 1), row0 = layout.bucket_row(b0);
+      std::size_t busiest = 0;
+      for (std::int64_t b = b0; b < b1; ++b)
+        busiest = std::max(busiest, pts.bucket_start[static_cast<std::size_t>(b + 1)] - pts.bucket_start[static_cast<std::size_t>(b)]);
+      if (busiest * static_cast<std::size_t>(overlap) <= kPlainContributions) {
+        spread_slab<Dim, W, Lanes>(pts, pts.bucket_start[static_cast<std::size_t>(b0)],
+                                   pts.bucket_start[static_cast<std::size_t>(b1)], row0, layout, poly, buffer.data());
+        continue;
+      }
+      // Crowded: spread chunks of at most kChunkPoints points into a scratch
+      // buffer and merge each chunk's footprint into the slab by compensated sums.
+      std::vector<double>& chunk = slab.chunk;
+      std::vector<double>& correction = slab.correction;
+      chunk.assign(cells, 0.0);  // kept zero outside the footprints being merged
+      correction.assign(cells, 0.0);
+      for (std::int64_t b = b0; b < b1; ++b) {
+        const std::size_t first = pts.bucket_start[static_cast<std::size_t>(b)], last = pts.bucket_start[static_cast<std::size_t>(b + 1)];
+        if (first == last) continue;
+        const Footprint f = footprint(layout, b, row0, rows);
+        for (std::size_t q = first; q < last; q += kChunkPoints) {
+          spread_slab<Dim, W, Lanes>(pts, q, std::min(last, q + kChunkPoints), row0, layout, poly, chunk.data());
+          merge_footprint(f, layout, chunk.data(), buffer.data(), correction.data());
+        }
+      }
+      for (std::size_t c = 0; c < cells; ++c) buffer[c] += correction[c];
     } catch (...) {
 #if defined(_OPENMP)
 #pragma omp critical(freqmc_fast_error)
@@ -337,12 +420,12 @@ void spread_all(const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout, c
     }
   }
   if (error) std::rethrow_exception(error);
-  for (std::int64_t s = 0; s < slabs; ++s) fold_slab<Dim>(buffers[static_cast<std::size_t>(s)].data(), s, layout, grid);
+  for (std::int64_t s = 0; s < slabs; ++s) fold_slab<Dim>(buffers[static_cast<std::size_t>(s)].sum.data(), s, layout, grid);
 }
 
 template <int Dim, int W = kMinWidth>
 void spread_dispatch(int width, const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout,
-                     const KernelPolynomials& poly, std::vector<std::vector<double>>& buffers, double* grid) {
+                     const KernelPolynomials& poly, std::vector<SlabBuffers>& buffers, double* grid) {
   if constexpr (W <= kMaxWidth) {
     if (width == W) return spread_all<Dim, W>(pts, layout, poly, buffers, grid);
     return spread_dispatch<Dim, W + 1>(width, pts, layout, poly, buffers, grid);
