@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -235,6 +236,89 @@ TEST_CASE("jitter's cross terms: the stationary formula would be visibly wrong",
   const VariancePrediction shifted = predicted_variance(ShiftedMoments<JitteredMoments<1>>{model}, f, FrequencyGrid<1>(16));
   CHECK(shifted.stationary);
   CHECK(shifted.variance == Approx(diagonal).epsilon(1e-12));
+}
+
+namespace {
+constexpr long double kPiL = oracle::kPi;
+/// φ(k/n) in long double, the phase reduced exactly in integers: k mod n in [−n/2, n/2]
+/// (near a half turn sin(πr/n) would lose its relative digits).
+std::complex<long double> phi_reference(std::int64_t k, std::int64_t n) {
+  if (k == 0) return 1.0L;
+  std::int64_t q = k % n;
+  if (2 * q > n) q -= n;
+  if (2 * q < -n) q += n;
+  const long double r = static_cast<long double>(q), x = kPiL * static_cast<long double>(k) / n;
+  const long double s = std::sin(kPiL * r / n), c = std::cos(kPiL * r / n);
+  return std::complex<long double>(c, -s) * (s / x);
+}
+/// 1 − sinc²(x) in long double: its series (40 terms) below |x| = 2, else directly.
+long double deficit_reference(std::int64_t k, std::int64_t n) {
+  const long double x = kPiL * static_cast<long double>(k) / n;
+  if (std::abs(x) >= 2.0L) return 1.0L - std::norm(phi_reference(k, n));
+  long double term = x * x / 3.0L, sum = 0.0L;
+  for (int m = 2; m < 42; ++m) {
+    sum += term;
+    term *= -4.0L * x * x / ((2.0L * m + 1.0L) * (2.0L * m + 2.0L));
+  }
+  return sum;
+}
+}  // namespace
+
+TEST_CASE("second moments do not cancel at small k/N, nor lose the phase at large k", "[variance]") {
+  // Rounding analysis (deterministic, no α): φ(k/n) takes ≤ 8 roundings of relative u
+  // (t = r/(2n), sin/cos of a turn within 1 ulp, k/n, π·, s/x, the complex scaling), so
+  // allow 16u·|φ|. 1 − |φ|²: the series sums 16 alternating terms falling by ≤ 2/15
+  // (condition ≤ 1.31), the direct branch |φ|² (≤ 0.71) within 19u over a deficit ≥ 0.29:
+  // allow 64u relative.
+  const double u = 0x1.0p-53;
+  const std::int64_t cases[][2] = {{1, 1000000000}, {3, 7},       {-5, 16},          {999999999, 1000000000},
+                                   {1000000000001, 1000003}, {12, 8}, {-3, 4}, {7, 1000}, {318, 1000}, {1, 2}};
+  for (const auto& c : cases) {
+    const std::int64_t k = c[0], n = c[1];
+    INFO("k = " << k << ", n = " << n);
+    const std::complex<long double> ref = phi_reference(k, n);
+    const std::complex<double> got = detail::uniform_characteristic(k, n);
+    CHECK(std::abs(std::complex<long double>(got.real(), got.imag()) - ref) <= 16.0L * u * std::abs(ref) + 1e-300L);
+    const long double dref = deficit_reference(k, n);
+    CHECK(std::abs(detail::uniform_power_deficit(k, n) - dref) <= 64.0L * u * dref);
+  }
+  CHECK(detail::uniform_characteristic(2000, 1000) == 0.0);  // n | k: exactly 0
+  // N = 10^9 jittered or Latin hypercube points: E|Ŝ(1)|² = (1 − sinc²(π/N))/N ≈ π²/(3N³),
+  // which 1 − |φ|² in double would round to 0.
+  const std::int64_t N = 1000000000;
+  const long double x = kPiL / N, expected = (x * x / 3.0L - 2.0L * x * x * x * x / 45.0L) / N;
+  CHECK(std::abs(JitteredMoments<1>{N}.covariance({1}, {1}).real() - expected) <= 64.0L * u * expected);
+  CHECK(std::abs(LatinHypercubeMoments<1>{N}.covariance({1}, {1}).real() - expected) <= 64.0L * u * expected);
+  // 2-D jitter of n = 10^5 per axis: 1 − (1 − a₁)(1 − a₂) over N = 10^10 cells.
+  const std::int64_t n2 = 100000;
+  const long double a1 = deficit_reference(1, n2), a2 = deficit_reference(2, n2);
+  const long double both = (a1 + a2 - a1 * a2) / (1e10L);
+  CHECK(std::abs(JitteredMoments<2>{n2}.covariance({1, 2}, {1, 2}).real() - both) <= 64.0L * u * both);
+  // Latin hypercube by cases: k = 0, an axis with N | k_j ≠ 0, one moving axis, two.
+  const LatinHypercubeMoments<2> lhs{1000};
+  CHECK(lhs.covariance({0, 0}, {0, 0}) == 0.0);
+  CHECK(lhs.covariance({1000, 3}, {1000, 3}).real() == Approx(1e-3).epsilon(1e-15));
+  const long double one = deficit_reference(7, 1000) / 1000.0L;
+  CHECK(std::abs(lhs.covariance({0, 7}, {0, 7}).real() - one) <= 64.0L * u * one);
+  // Two moving axes, from the general form in long double: 1/N + (N−1)/N·h₁h₂ with
+  // h = −|φ|²/(N − 1).
+  const long double h1 = -std::norm(phi_reference(3, 1000)) / 999.0L, h2 = -std::norm(phi_reference(-5, 1000)) / 999.0L;
+  const long double two = 1.0L / 1000 + 999.0L / 1000 * h1 * h2;
+  CHECK(std::abs(lhs.covariance({3, -5}, {3, -5}).real() - two) <= 64.0L * u * two);
+}
+
+TEST_CASE("a fixed pattern's mean power is bounded for weights of both signs", "[variance]") {
+  // Weights +1 and −1 at 0 and 1/2: Ŝ(0) = 0 but Ŝ(1) = 1 − e^{−iπ} = 2.
+  PointMatrix<1> x(1, 2);
+  x << 0.0, 0.5;
+  Eigen::VectorXd w(2);
+  w << 1.0, -1.0;
+  const SamplingPattern<1> p(x, w);
+  const FrequencyGrid<1> grid(8);
+  const FixedPatternMoments<1> model(p, grid);
+  CHECK(model.max_mean_power() == 4.0);  // (Σ|w_i|)², exact
+  for (std::size_t a = 0; a < grid.size(); ++a) CHECK(std::norm(model.spectrum[a]) <= model.max_mean_power() * (1 + 1e-15));
+  CHECK(std::norm(model.spectrum.at({1})) == Approx(4.0).epsilon(1e-15));
 }
 
 TEST_CASE("a sampled Gaussian's coefficients match the closed form within the estimate", "[sampled]") {

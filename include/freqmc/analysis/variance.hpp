@@ -39,12 +39,42 @@
 namespace freqmc {
 namespace detail {
 
-/// φ(ν) = E e^{−2πiνu} for u uniform on [0, 1): (1 − e^{−2πiν})/(2πiν), 1 at ν = 0.
-inline std::complex<double> uniform_characteristic(double nu) noexcept {
-  if (nu == 0.0) return 1.0;
-  const std::complex<double> e = unit_phasor(nu);  // e^{−2πiν}
-  return (1.0 - e) / std::complex<double>(0.0, 2.0 * 3.14159265358979323846 * nu);
+/// φ(k/n) = E e^{−2πi(k/n)u} for u uniform on [0, 1): (1 − e^{−2πiν})/(2πiν) =
+/// e^{−iπν}·sin(πν)/(πν), ν = k/n, 1 at k = 0. The product form does not cancel for
+/// small ν (the difference form loses all digits at ν ≈ 10^-9), and with k = qn + r,
+/// e^{−iπν} sin(πν) = e^{−iπr/n} sin(πr/n) for any integer q: exactly 0 when n | k ≠ 0.
+inline std::complex<double> uniform_characteristic(std::int64_t k, std::int64_t n) noexcept {
+  if (k == 0) return 1.0;
+  // r ≡ k mod n in (−n/2, n/2]: t = r/(2n) within ±1/4, where its rounding moves
+  // sin(2πt) by a relative u at most (near t = 1/2 it would be amplified by 1/(1 − 2t)).
+  std::int64_t r = k % n;
+  if (r > n / 2) r -= n;
+  if (r <= -(n + 1) / 2) r += n;
+  double s, c;
+  sincos_turn(static_cast<double>(r) / (2.0 * static_cast<double>(n)), s, c);  // sin, cos of πr/n
+  const double x = 3.14159265358979323846 * (static_cast<double>(k) / static_cast<double>(n));
+  return std::complex<double>(c, -s) * (s / x);
 }
+
+/// 1 − |φ(k/n)|² = 1 − sinc²(x), x = πk/n, without cancellation: below |x| = 1 by its
+/// series Σ_{m≥2} (−1)^m 2^{2m−1} x^{2m−2}/(2m)! (from sinc² x = (1 − cos 2x)/(2x²);
+/// terms alternate and fall by 4x²/((2m+1)(2m+2)) ≤ 2/15, so 16 terms reach u), above it
+/// directly (1 − sinc² ≥ 0.29 there, so the rounding of |φ|² is not amplified).
+inline double uniform_power_deficit(std::int64_t k, std::int64_t n) noexcept {
+  if (k == 0) return 0.0;
+  const double x = 3.14159265358979323846 * (static_cast<double>(k) / static_cast<double>(n));
+  if (std::abs(x) < 1.0) {
+    const double x2 = x * x;
+    double term = x2 / 3.0, sum = 0.0;
+    for (int m = 2; m < 18; ++m) {
+      sum += term;
+      term *= -4.0 * x2 / ((2.0 * m + 1.0) * (2.0 * m + 2.0));
+    }
+    return sum;
+  }
+  return 1.0 - std::norm(uniform_characteristic(k, n));
+}
+
 inline bool divides(std::int64_t n, std::int64_t k) noexcept { return k % n == 0; }
 
 }  // namespace detail
@@ -79,7 +109,7 @@ struct JitteredMoments {
   }
   std::complex<double> phi(const Frequency<Dim>& k) const noexcept {
     std::complex<double> v = 1.0;
-    for (auto kj : k) v *= detail::uniform_characteristic(static_cast<double>(kj) / static_cast<double>(n));
+    for (auto kj : k) v *= detail::uniform_characteristic(kj, n);
     return v;
   }
   std::complex<double> mean(const Frequency<Dim>& k) const noexcept {
@@ -88,6 +118,16 @@ struct JitteredMoments {
     return phi(k);
   }
   std::complex<double> covariance(const Frequency<Dim>& k, const Frequency<Dim>& l) const noexcept {
+    if (k == l) {
+      // 1 − Π_j(1 − a_j), a_j = 1 − |φ(k_j/n)|², accumulated as t + a(1 − t): no
+      // cancellation when the k_j/n are small.
+      double t = 0.0;
+      for (auto kj : k) {
+        const double a = detail::uniform_power_deficit(kj, n);
+        t += a * (1.0 - t);
+      }
+      return t / cells();
+    }
     Frequency<Dim> d;
     for (int j = 0; j < Dim; ++j) {
       d[j] = k[j] - l[j];
@@ -121,12 +161,13 @@ struct LatinHypercubeMoments {
     std::complex<double> v = 1.0;
     for (auto kj : k) {
       if (!detail::divides(N, kj)) return 0.0;
-      v *= detail::uniform_characteristic(static_cast<double>(kj) / static_cast<double>(N));
+      v *= detail::uniform_characteristic(kj, N);
     }
     return v;
   }
   std::complex<double> covariance(const Frequency<Dim>& k, const Frequency<Dim>& l) const noexcept {
     const double n = static_cast<double>(N);
+    if (k == l) return variance(k);
     std::complex<double> pair = 1.0;
     for (int j = 0; j < Dim; ++j) {
       const double both = detail::divides(N, k[j]) && detail::divides(N, l[j]) ? n * n : 0.0;
@@ -135,11 +176,31 @@ struct LatinHypercubeMoments {
         pair = 0.0;
         break;
       }
-      pair *= detail::uniform_characteristic(static_cast<double>(k[j]) / n) *
-              std::conj(detail::uniform_characteristic(static_cast<double>(l[j]) / n)) * (both - diff) / (n * (n - 1.0));
+      pair *= detail::uniform_characteristic(k[j], N) * std::conj(detail::uniform_characteristic(l[j], N)) *
+              (both - diff) / (n * (n - 1.0));
     }
     const std::complex<double> second = (k == l ? 1.0 / n : 0.0) + (n - 1.0) / n * pair;
     return second - mean(k) * std::conj(mean(l));
+  }
+  /// C(k, k) by cases, so that it does not cancel: with m the axes where N ∤ k_j (an
+  /// axis with N | k_j ≠ 0 makes h = |φ(integer)|² = 0, and C = 1/N), h = 1 on the axes
+  /// k_j = 0 and −|φ_j|²/(N − 1) on the m others; m = 0 is k = 0 (C = 0), m = 1 gives
+  /// (1 − |φ_j|²)/N, and m ≥ 2 gives 1/N + (N − 1)/N·Π_j h_j, whose second term is at
+  /// most Π_j|φ_j|²/(N(N − 1)^{m−1}) ≤ 1/(2N) in size (N ≥ 3; N = 2: |φ(1/2)|⁴ =
+  /// 16/π⁴ < 1/2): no cancellation.
+  double variance(const Frequency<Dim>& k) const noexcept {
+    const double n = static_cast<double>(N);
+    int moving = 0, axis = 0;
+    double product = 1.0;
+    for (int j = 0; j < Dim; ++j) {
+      if (k[j] == 0) continue;
+      if (detail::divides(N, k[j])) return 1.0 / n;
+      ++moving, axis = j;
+      product *= -std::norm(detail::uniform_characteristic(k[j], N)) / (n - 1.0);
+    }
+    if (moving == 0) return 0.0;
+    if (moving == 1) return detail::uniform_power_deficit(k[axis], N) / n;
+    return 1.0 / n + (n - 1.0) / n * product;
   }
   /// Var_LHS ≤ N/(N − 1)·Var_MC = ‖r‖²/(N − 1) (A. B. Owen, "Monte Carlo variance of
   /// scrambled net quadrature", SIAM J. Numer. Anal. 34(5), 1997, for Latin hypercubes).
@@ -152,15 +213,23 @@ template <int Dim>
 struct FixedPatternMoments {
   static constexpr int dimension = Dim;
   Spectrum<Dim> spectrum;
+  double mass = 0.0;  // Σ_i |w_i|
   template <class Pattern>
-  FixedPatternMoments(const Pattern& p, const FrequencyGrid<Dim>& grid) : spectrum(direct_spectrum(p, grid)) {}
+  FixedPatternMoments(const Pattern& p, const FrequencyGrid<Dim>& grid) : spectrum(direct_spectrum(p, grid)) {
+    detail::require_pattern<Pattern>();
+    const auto view = detail::as_view(p);
+    CompensatedSum m;
+    for (std::size_t i = 0; i < view.size(); ++i) m.add(std::abs(view.weight(i)));
+    mass = m.value();
+  }
   bool stationary() const noexcept { return true; }  // no randomness: no cross terms
   std::array<std::int64_t, Dim> period() const noexcept { return {}; }
   std::complex<double> mean(const Frequency<Dim>& k) const { return spectrum.at(k); }
   std::complex<double> covariance(const Frequency<Dim>&, const Frequency<Dim>&) const noexcept { return 0.0; }
   double remainder_factor() const noexcept { return 0.0; }  // deterministic
-  /// |Ŝ(k)|² ≤ (Σ|w_i|)² = Ŝ(0)² for positive weights (set for others).
-  double max_mean_power() const { return std::norm(spectrum[spectrum.grid().index(Frequency<Dim>{})]); }
+  /// sup over all k ≠ 0 (in the band or not) of |Ŝ(k)|² ≤ (Σ_i|w_i|)², for weights of
+  /// either sign.
+  double max_mean_power() const noexcept { return mass * mass; }
 };
 
 /// Any model after a random toroidal shift u: Ŝ'(k) = e^{−2πik·u} Ŝ(k), so for k ≠ 0
