@@ -321,6 +321,21 @@ TEST_CASE("a fixed pattern's mean power is bounded for weights of both signs", "
   CHECK(std::norm(model.spectrum.at({1})) == Approx(4.0).epsilon(1e-15));
 }
 
+TEST_CASE("the sampled aliasing estimate sees aliases a doubled grid would share", "[sampled]") {
+  // cos(2π(3x + 47y)) has no frequency in ‖k‖∞ ≤ 10. With M = 22, 47 ≡ 3 (mod 22) and
+  // (mod 44): on grids of 22 and 44 it aliases to (3, 3) alike, and their difference
+  // would call f̂(3, 3) = 1/2 exact. On 45 points 47 ≡ 2: the estimate sees it.
+  const auto s = integrands::sampled<2>(
+      [](const Point<2>& x) { return std::cos(2.0 * oracle::kPi * (3.0 * x[0] + 47.0 * x[1])); }, 10, 22);
+  const FrequencyGrid<2> grid(10);
+  double worst = 0.0;  // the true coefficients are all 0
+  for (std::size_t a = 0; a < grid.size(); ++a) worst = std::max(worst, std::abs(s.coefficient(grid.frequency(a))));
+  INFO("worst error " << worst << ", estimate " << s.aliasing_estimate());
+  CHECK(worst == Approx(0.5).epsilon(1e-12));  // the finer grid aliases too…
+  CHECK(s.aliasing_estimate() >= worst - 1e-13);  // …and the estimate says so (FFT rounding ≈ 10^-16)
+  CHECK(s.samples_per_axis() == 45);
+}
+
 TEST_CASE("a sampled Gaussian's coefficients match the closed form within the estimate", "[sampled]") {
   const auto g = integrands::Gaussian<2>::isotropic(Point<2>(0.4, 0.7), 0.08);
   // M = 22: coarse enough to alias visibly, f̂(10 − 22) ~ 0.04·e^{−2π²σ²·144} ≈ 5e-10.
@@ -331,7 +346,7 @@ TEST_CASE("a sampled Gaussian's coefficients match the closed form within the es
     const auto k = FrequencyGrid<2>(10).frequency(a);
     worst = std::max(worst, std::abs(s.coefficient(k) - g.coefficient(k)));
   }
-  // The finer (44-point) grid's error is below the coarser's estimate, plus rounding.
+  // The finer (45-point) grid's error is below the coarser's estimate, plus rounding.
   CHECK(worst <= s.aliasing_estimate() + 1e-15);
   CHECK(s.integral() == Approx(g.integral()).epsilon(1e-12));
   // A step aliases slowly: the estimate is large, as it should be.

@@ -3,12 +3,17 @@
 //
 // Sampled at the M^Dim points m/M of a regular grid (the trapezoid rule on the torus),
 //   f̂_M(k) = M^{−Dim} Σ_m f(m/M) e^{−2πi k·m/M} = Σ_{l ∈ Z^Dim} f̂(k + lM),
-// one real-to-complex FFT: exact for frequencies below M (the revised sampling theorem),
-// otherwise off by the aliases f̂(k + lM), l ≠ 0. Sampled evaluates f at two
-// resolutions, M and 2M, keeps the finer and reports max_{‖k‖∞≤K} |f̂_M(k) − f̂_{2M}(k)|:
-// an estimate of the coarser grid's aliasing, and so, for integrands whose spectrum
-// decays, an upper estimate of the finer one's. Discontinuous integrands alias slowly
-// (|f̂| ~ 1/|k|): the estimate says so.
+// one real-to-complex FFT. For ‖k‖∞ ≤ K this is exact when f has no frequency with a
+// component of size ≥ M − K (the nearest alias k + lM is then out of f's band: the
+// revised sampling theorem), otherwise off by the aliases f̂(k + lM), l ≠ 0.
+// Sampled evaluates f at two resolutions, M and M' = 2M + 1, keeps the finer and
+// reports max_{‖k‖∞≤K} |f̂_M(k) − f̂_M'(k)|: an estimate of the coarser grid's aliasing,
+// and so, for integrands whose spectrum decays, an upper estimate of the finer one's.
+// M and 2M + 1 share no factor, so an alias is common to both (and invisible to the
+// estimate) only at offsets that are multiples of M(2M + 1); with M' = 2M every alias
+// of the finer grid (offsets 2lM) would also be one of the coarser, and a frequency
+// such as (3, 47) with M = 22 would be wrong in both and reported as exact.
+// Discontinuous integrands alias slowly (|f̂| ~ 1/|k|): the estimate says so.
 #pragma once
 
 #include <algorithm>
@@ -35,37 +40,38 @@ class Sampled {
  public:
   static constexpr int dimension = Dim;
 
-  /// The coefficients f̂(k), ‖k‖∞ ≤ K, from M^Dim and (2M)^Dim samples; M = 0 picks
-  /// 4(K + 1), even.
+  /// The coefficients f̂(k), ‖k‖∞ ≤ K, from M^Dim and (2M + 1)^Dim samples; M = 0
+  /// picks 4(K + 1).
   Sampled(F f, std::int64_t K, std::int64_t M = 0) : f_(std::move(f)), K_(K) {
     if (K < 0) detail::fail("sampled integrand band K = ", K, " must be ≥ 0");
     M_ = M != 0 ? M : 4 * (K + 1);
     if (M_ <= 2 * K) detail::fail("sampled integrand needs M > 2K samples per axis; M = ", M_, ", K = ", K);
     const auto coarse = transform(M_);
-    fine_ = transform(2 * M_);
+    fine_ = transform(fine_size());
     const FrequencyGrid<Dim> grid(K);
     for (std::size_t a = 0; a < grid.size(); ++a) {
       const Frequency<Dim> k = grid.frequency(a);
-      aliasing_ = std::max(aliasing_, std::abs(lookup(coarse, M_, k) - lookup(fine_, 2 * M_, k)));
+      aliasing_ = std::max(aliasing_, std::abs(lookup(coarse, M_, k) - lookup(fine_, fine_size(), k)));
     }
   }
 
   double operator()(const Point<Dim>& x) const { return f_(x); }
 
-  /// f̂(k) from the (2M)^Dim samples, for ‖k‖∞ ≤ K.
+  /// f̂(k) from the (2M + 1)^Dim samples, for ‖k‖∞ ≤ K.
   std::complex<double> coefficient(const Frequency<Dim>& k) const {
     if (max_norm<Dim>(k) > K_) detail::fail("frequency ‖k‖∞ = ", max_norm<Dim>(k), " is beyond the sampled band K = ", K_);
-    return lookup(fine_, 2 * M_, k);
+    return lookup(fine_, fine_size(), k);
   }
-  /// f̂(0) by the trapezoid rule on (2M)^Dim points.
+  /// f̂(0) by the trapezoid rule on (2M + 1)^Dim points.
   double integral() const { return coefficient(Frequency<Dim>{}).real(); }
 
-  /// max_{‖k‖∞≤K} |f̂_M(k) − f̂_{2M}(k)|: the estimated aliasing of the sampling.
+  /// max_{‖k‖∞≤K} |f̂_M(k) − f̂_{2M+1}(k)|: the estimated aliasing of the sampling.
   double aliasing_estimate() const noexcept { return aliasing_; }
   std::int64_t band() const noexcept { return K_; }
-  std::int64_t samples_per_axis() const noexcept { return 2 * M_; }
+  std::int64_t samples_per_axis() const noexcept { return fine_size(); }
 
  private:
+  std::int64_t fine_size() const noexcept { return 2 * M_ + 1; }
   /// r2c of f on the M^Dim grid, scaled by M^{−Dim}; row-major with axis 0 contiguous.
   std::vector<std::complex<double>> transform(std::int64_t M) const {
     const auto plan = fftw::plan(fftw::Kind::real_to_complex, std::vector<int>(Dim, static_cast<int>(M)));
