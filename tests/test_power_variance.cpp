@@ -59,6 +59,53 @@ TEST_CASE("running moments: one pass, merged shards, and the textbook values", "
   CHECK(normal_quantile(1e-3) == Approx(3.290526731491926).epsilon(1e-12));
 }
 
+TEST_CASE("running moments merge shards of very different means and scales", "[statistics]") {
+  // Shard a: 3000 values near 0 of scale 1; shard b: 500 near 1e6 of scale 1e3, skewed
+  // (squares of a sine). The merge must give the central moments of the union, which
+  // is dominated by the gap between the shards (δ = 10^6): M3 and M4 carry δ³ and δ⁴
+  // terms that cancel in part against each shard's moments.
+  RunningMoments a, b, one;
+  std::vector<double> xs;
+  for (int i = 0; i < 3000; ++i) xs.push_back(std::sin(1.3 * i));
+  for (int i = 0; i < 500; ++i) xs.push_back(1e6 + 1e3 * std::pow(std::sin(0.9 * i), 2));
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    (i < 3000 ? a : b).add(xs[i]);
+    one.add(xs[i]);
+  }
+  a.merge(b);
+  oracle::LongSum s;
+  for (double x : xs) s.add(x);
+  const long double mean = s.value() / xs.size();
+  oracle::LongSum d2, d3, d4;
+  for (double x : xs) {
+    const long double d = x - mean;
+    d2.add(d * d), d3.add(d * d * d), d4.add(d * d * d * d);
+  }
+  const double n = static_cast<double>(xs.size());
+  // The union's moments are of order δ^p·(1/7)(6/7): the rounding of the merge is a few
+  // u relative to each term, and each term is at most a few times the result.
+  const double rel = 64 * 0x1.0p-53;
+  CHECK(a.mean() == Approx(static_cast<double>(mean)).epsilon(rel));
+  CHECK(a.variance() == Approx(static_cast<double>(d2.value() / (n - 1))).epsilon(rel));
+  CHECK(a.third_moment() == Approx(static_cast<double>(d3.value() / n)).epsilon(rel));
+  CHECK(a.fourth_moment() == Approx(static_cast<double>(d4.value() / n)).epsilon(rel));
+  // The one-pass accumulator agrees (its updates round once each: n·u relative).
+  CHECK(one.third_moment() == Approx(a.third_moment()).epsilon(n * 0x1.0p-53));
+  CHECK(one.fourth_moment() == Approx(a.fourth_moment()).epsilon(n * 0x1.0p-53));
+}
+
+TEST_CASE("normal quantiles over [1e-300, 1), and what lies outside refused", "[statistics]") {
+  // P(|Z| > z) = erfc(z/√2), checked in long double. A relative rounding ε of z moves
+  // log P by z²ε: allow 8z²u relative (the root is found to within u·z).
+  for (double alpha : {1e-300, 1e-200, 1e-100, 1e-30, 1e-15, 1e-6, 0.05, 0.5, 0.999, 1.0 - 1e-12}) {
+    const double z = normal_quantile(alpha);
+    const long double tail = std::erfc(static_cast<long double>(z) / std::sqrt(2.0L));
+    INFO("alpha = " << alpha << ", z = " << z);
+    CHECK(std::abs(tail - alpha) <= (8.0L * z * z + 4.0L) * 0x1.0p-53L * alpha);
+  }
+  for (double bad : {0.0, 1e-301, 1.0, -0.1, std::nan("")}) CHECK_THROWS_AS(normal_quantile(bad), freqmc::invalid_argument);
+}
+
 TEST_CASE("the analyzer recovers the closed-form expected power spectra", "[power][statistics]") {
   // E P(k) with P = |Ŝ|²/Σw² = N|Ŝ|²: Poisson 1 for k ≠ 0; jitter 1 − sinc²(πk/N) in 1-D
   // and 1 − Π_j sinc²(πk_j/n) in 2-D (DESIGN §3). Every frequency of each grid is tested

@@ -276,6 +276,56 @@ TEST_CASE("the fast evaluator refuses what it cannot do, naming the value", "[fa
   CHECK_THROWS_WITH(FastSpectrum<2>(FrequencyGrid<2>(10), 1e-12, 0, o), Contains("direct_spectrum"));
 }
 
+TEST_CASE("the fast evaluator refuses grids beyond FFTW's sizes or the machine's memory", "[fast]") {
+  using Catch::Matchers::Contains;
+  // 1-D, K = 1.5·10^9: every σ needs more than INT_MAX cells; 3-D, K = 10^5: ≥ 10^16 cells.
+  CHECK(detail::choose_spread_parameters(1, 1500000000, 1000, 1e-6).fine == 0);
+  CHECK(detail::choose_spread_parameters(3, 100000, 1000, 1e-6).fine == 0);
+  CHECK_THROWS_WITH(FastSpectrum<1>(FrequencyGrid<1>(1500000000), 1e-6, 1000), Contains("direct_spectrum"));
+  CHECK_THROWS_WITH(FastSpectrum<3>(FrequencyGrid<3>(100000), 1e-6, 1000), Contains("memory"));
+}
+
+template <int Dim>
+void check_memory_estimate(std::int64_t n, int W) {
+  // What the estimate must cover: the fine grid, its r2c transform, three buffers per slab.
+  const int lanes = (W + 3) / 4 * 4;
+  const detail::SpreadLayout<Dim> layout(n, W, lanes);
+  double slabs = 0.0;
+  for (std::int64_t s = 0; s < layout.slabs; ++s)
+    slabs += 3.0 * static_cast<double>(layout.slab_rows(s) * layout.row_cells() + lanes) * 8.0;
+  const double grid = std::pow(static_cast<double>(n), Dim) * 8.0 +
+                      std::pow(static_cast<double>(n), Dim - 1) * static_cast<double>(n / 2 + 1) * 16.0;
+  INFO(Dim << "-D, n = " << n << ", W = " << W);
+  CHECK(detail::fast_memory_bytes(Dim, n, W) >= grid + slabs);
+  CHECK(detail::fast_memory_bytes(Dim, n, W) <= 2.0 * (grid + slabs));  // and not wildly above
+}
+
+TEST_CASE("the fast evaluator's memory estimate covers its buffers", "[fast]") {
+  for (int W : {detail::kMinWidth, 7, 12, detail::kMaxWidth})
+    for (std::int64_t n : {32, 100, 1000, 4096}) {
+      check_memory_estimate<1>(n * 50, W);
+      check_memory_estimate<2>(n, W);
+      if (n <= 1000) check_memory_estimate<3>(n, W);
+    }
+}
+
+TEST_CASE("fast_spectrum caches its plans until cleared", "[fast]") {
+  const auto p = patterns::Poisson<2>{5}(3000, 0);
+  const FrequencyGrid<2> grid(33);
+  clear_fast_plan_cache();
+  CHECK(fast_plan_cache_size() == 0);
+  const Spectrum<2> first = fast_spectrum(p, grid, 1e-8);
+  const Spectrum<2> second = fast_spectrum(p, grid, 1e-8);  // the cached plan
+  CHECK(fast_plan_cache_size() == 1);
+  clear_fast_plan_cache();
+  CHECK(fast_plan_cache_size() == 0);
+  const Spectrum<2> third = fast_spectrum(p, grid, 1e-8);  // a new plan, the same choices
+  for (std::size_t f = 0; f < grid.size(); ++f) {
+    REQUIRE(second[f] == first[f]);
+    REQUIRE(third[f] == first[f]);
+  }
+}
+
 #if defined(_OPENMP)
 TEST_CASE("fast spectra are bit-identical for any thread count", "[fast][openmp]") {
   const auto p = patterns::Poisson<2>{3}(200000, 0);

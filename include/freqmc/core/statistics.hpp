@@ -58,6 +58,8 @@ class RunningMoments {
   double variance() const noexcept { return n_ > 1 ? m2_ / static_cast<double>(n_ - 1) : 0.0; }
   /// The standard error of the mean, √(variance/n).
   double standard_error() const noexcept { return n_ > 1 ? std::sqrt(variance() / static_cast<double>(n_)) : 0.0; }
+  /// The third central moment μ3 (biased estimate M3/n).
+  double third_moment() const noexcept { return n_ > 0 ? m3_ / static_cast<double>(n_) : 0.0; }
   /// The fourth central moment μ4 (biased estimate M4/n).
   double fourth_moment() const noexcept { return n_ > 0 ? m4_ / static_cast<double>(n_) : 0.0; }
   /// The standard error of the sample variance, from its asymptotic variance
@@ -90,17 +92,22 @@ class RunningMoments {
   double mean_ = 0.0, m2_ = 0.0, m3_ = 0.0, m4_ = 0.0;
 };
 
-/// A two-sided normal quantile z with P(|Z| > z) = alpha, for alpha in [1e-15, 1):
-/// the inverse of erfc by Newton's method (erfc is in <cmath>).
+/// A two-sided normal quantile z with P(|Z| > z) = alpha, for alpha in [1e-300, 1):
+/// the root of g(z) = log erfc(z/√2) − log alpha by Newton's method (erfc is in
+/// <cmath>; g is nearly linear in z², so a dozen steps reach u where Newton on erfc
+/// itself would crawl at small alpha). Relative error of P(|Z| > z): ~10^-14 at 1e-300.
 inline double normal_quantile(double alpha) {
-  if (!(alpha > 0.0 && alpha < 1.0)) detail::fail("significance level alpha = ", alpha, " must lie in (0, 1)");
-  double z = std::sqrt(-2.0 * std::log(alpha / 2.0));  // a start above the root
-  for (int i = 0; i < 60; ++i) {
-    const double f = std::erfc(z / std::sqrt(2.0)) - alpha;
-    const double df = -std::sqrt(2.0 / 3.14159265358979323846) * std::exp(-0.5 * z * z);
-    const double step = f / df;
-    z -= step;
-    if (std::abs(step) < 1e-14 * z) break;
+  if (!(alpha >= 1e-300 && alpha < 1.0))
+    detail::fail("significance level alpha = ", alpha, " must lie in [1e-300, 1)");
+  const double log_alpha = std::log(alpha), root_half = std::sqrt(0.5);
+  double z = std::sqrt(-2.0 * std::log(alpha / 2.0));  // above the root
+  for (int i = 0; i < 100; ++i) {
+    const double tail = std::erfc(z * root_half);
+    const double g = std::log(tail) - log_alpha;
+    const double dg = -std::sqrt(2.0 / 3.14159265358979323846) * std::exp(-0.5 * z * z) / tail;
+    const double step = g / dg;
+    z -= step;  // g is concave and decreasing: from above the root, steps stay above it
+    if (std::abs(step) <= 1e-15 * z) break;
   }
   return z;
 }

@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -78,10 +79,27 @@ inline double kernel_error_bound(std::size_t s, int W, int dim) noexcept {
   return std::pow(1.0 + kKernelError[s][W - kMinWidth] + kKernelFitError[s][W - kMinWidth], dim) - 1.0;
 }
 
+/// The memory (bytes) a plan of fine size n and width W holds per evaluation, beyond
+/// the sorted pattern: the fine grid (real) and its transform (complex, n^{D−1}(n/2+1)),
+/// and the slab buffers (SpreadLayout's sizes: S slabs of their rows + W (+ lanes in
+/// 1-D) rows of padded^{D−1} cells, + lanes cells), three buffers each (sum, chunk,
+/// correction) when crowded. In doubles: no overflow.
+inline double fast_memory_bytes(int dim, std::int64_t n, int W) noexcept {
+  const double nn = static_cast<double>(n), lanes = (W + 3) / 4 * 4;
+  const double padded = nn + 2.0 * (W / 2 + 1) + lanes, rows_per_bucket = dim == 1 ? 512.0 : 8.0;
+  const double groups = std::ceil(nn / rows_per_bucket);
+  const double slabs = std::max(1.0, std::min({16.0, groups, std::floor(nn / (2.0 * (W + 4)))}));
+  const double slab_rows = nn + slabs * (W + (dim == 1 ? lanes : 0.0));
+  const double grid = std::pow(nn, dim) * 8.0 + std::pow(nn, dim - 1) * (std::floor(nn / 2.0) + 1.0) * 16.0;
+  const double buffers = 3.0 * (slab_rows * (dim == 1 ? 1.0 : std::pow(padded, dim - 1)) + slabs * lanes) * 8.0;
+  return grid + buffers;
+}
+
 /// The parameters for a grid ‖k‖∞ ≤ K in `dim` dimensions, N points, tolerance `tol`
 /// (relative to Σ|w_i|): for each tabulated σ the least width whose bound is ≤ tol,
 /// then the cheapest of those by the cost model. Returns an error_bound above tol
-/// when no width reaches it.
+/// when no width reaches it, and fine = 0 when no σ is feasible: a fine size beyond
+/// FFTW's int, or more memory than the machine has.
 inline SpreadParameters choose_spread_parameters(int dim, std::int64_t K, std::size_t N, double tol,
                                                  double only_sigma = 0.0, const SpreadCosts& costs = {}) {
   SpreadParameters best, closest;
@@ -89,9 +107,13 @@ inline SpreadParameters choose_spread_parameters(int dim, std::int64_t K, std::s
   for (std::size_t s = 0; s < std::size(kUpsampling); ++s) {
     const double sigma = kUpsampling[s];
     if (only_sigma != 0.0 && sigma != only_sigma) continue;
-    const std::int64_t n = smooth_size(std::max<std::int64_t>(
-        static_cast<std::int64_t>(std::ceil(sigma * static_cast<double>(2 * K + 1))), 2 * kMaxWidth));
+    const double wanted = std::ceil(sigma * (2.0 * static_cast<double>(K) + 1.0));
+    if (!(wanted <= static_cast<double>(std::numeric_limits<int>::max() / 2))) continue;
+    const std::int64_t n = smooth_size(std::max<std::int64_t>(static_cast<std::int64_t>(wanted), 2 * kMaxWidth));
+    if (n > std::numeric_limits<int>::max()) continue;
+    const std::size_t memory = physical_memory();
     for (int W = kMinWidth; W <= kMaxWidth; ++W) {
+      if (memory != 0 && fast_memory_bytes(dim, n, W) > static_cast<double>(memory)) break;
       const double bound = kernel_error_bound(s, W, dim);
       if (closest.fine == 0 || bound < closest.error_bound) closest = {es_kernel(W, sigma), sigma, n, bound, 0.0};
       if (bound > tol) continue;
@@ -465,15 +487,20 @@ class FastSpectrum {
       detail::fail("upsampling ", options.upsampling, " is not one of 1.25, 1.5, 2, 2.5, 3");
     params_ = detail::choose_spread_parameters(Dim, grid.bound(), points != 0 ? points : grid.size(), tolerance,
                                                options.upsampling);
+    if (params_.fine == 0)
+      detail::fail("the fast evaluator's fine grid for K = ", grid.bound(),
+                   " exceeds FFTW's sizes or this machine's memory; use direct_spectrum");
     if (params_.error_bound > tolerance)
       detail::fail("the fast evaluator cannot reach tolerance ", tolerance, " on this grid (best: ",
                    params_.error_bound, "); use direct_spectrum");
     const int W = params_.kernel.width, lanes = (W + 3) / 4 * 4;
+    const double bytes = detail::fast_memory_bytes(Dim, params_.fine, W);
+    if (!(bytes < 0x1.0p63))
+      detail::fail("the fast evaluator's fine grid of ", params_.fine, "^", Dim, " cells overflows the address space");
+    detail::check_allocation(static_cast<std::size_t>(bytes), 1, "the fast evaluator's fine grid and slab buffers");
     poly_ = detail::KernelPolynomials(params_.kernel, lanes, detail::kernel_degree(W));
     deconvolution_ = detail::KernelTransform(params_.kernel).inverse_on_grid(grid.bound(), params_.fine);
     std::vector<int> dims(Dim, static_cast<int>(params_.fine));
-    detail::check_allocation(static_cast<std::size_t>(std::pow(static_cast<double>(params_.fine), Dim)),
-                             sizeof(double) * 3, "the fast evaluator's fine grid");
     plan_ = fftw::plan(fftw::Kind::real_to_complex, dims, options.rigor);
   }
 
@@ -493,6 +520,8 @@ class FastSpectrum {
     const auto view = detail::as_view(pattern);
     const std::int64_t n = params_.fine;
     const detail::SpreadLayout<Dim> layout(n, params_.kernel.width, poly_.lanes);
+    detail::check_allocation(view.size(), sizeof(double) * (Dim + 1) + sizeof(std::uint32_t),
+                             "the fast evaluator's sorted copy of the pattern");
     const auto workspace = acquire();
     detail::SpreadWorkspace<Dim>& ws = *workspace;
     detail::sort_by_bucket<Dim>(view, layout, ws.sorted);
@@ -569,14 +598,21 @@ namespace detail {
 
 /// The plans fast_spectrum() made, by grid, tolerance and ⌈log2 N⌉ (the cost model's
 /// choice depends on N only coarsely): repeated calls, a sweep's realizations, reuse
-/// them as FFTW reuses its plans.
+/// them as FFTW reuses its plans. Never destroyed (a static destroyed at exit could
+/// outlive FFTW's own state or be used by another static's destructor).
+template <int Dim>
+struct FastPlanCache {
+  std::mutex mutex;
+  std::map<std::tuple<std::int64_t, double, int>, std::shared_ptr<const FastSpectrum<Dim>>> plans;
+  static FastPlanCache& instance() {
+    static FastPlanCache* const cache = new FastPlanCache;
+    return *cache;
+  }
+};
+
 template <int Dim>
 std::shared_ptr<const FastSpectrum<Dim>> cached_fast_plan(const FrequencyGrid<Dim>& grid, double tol, std::size_t n) {
-  struct Cache {
-    std::mutex mutex;
-    std::map<std::tuple<std::int64_t, double, int>, std::shared_ptr<const FastSpectrum<Dim>>> plans;
-  };
-  static Cache cache;
+  FastPlanCache<Dim>& cache = FastPlanCache<Dim>::instance();
   int log_n = 0;
   while ((std::size_t{1} << log_n) < n && log_n < 62) ++log_n;
   const auto key = std::make_tuple(grid.bound(), tol, log_n);
@@ -592,8 +628,33 @@ std::shared_ptr<const FastSpectrum<Dim>> cached_fast_plan(const FrequencyGrid<Di
 
 }  // namespace detail
 
+/// The number of plans fast_spectrum() holds, in all dimensions.
+inline std::size_t fast_plan_cache_size() {
+  std::size_t count = 0;
+  const auto add = [&count](auto& cache) {
+    std::lock_guard<std::mutex> hold(cache.mutex);
+    count += cache.plans.size();
+  };
+  add(detail::FastPlanCache<1>::instance());
+  add(detail::FastPlanCache<2>::instance());
+  add(detail::FastPlanCache<3>::instance());
+  return count;
+}
+
+/// Releases the plans (and their workspaces) fast_spectrum() keeps, e.g. after a sweep
+/// over many grids; plans still in use live on until their last evaluation ends.
+inline void clear_fast_plan_cache() {
+  const auto clear = [](auto& cache) {
+    std::lock_guard<std::mutex> hold(cache.mutex);
+    cache.plans.clear();
+  };
+  clear(detail::FastPlanCache<1>::instance());
+  clear(detail::FastPlanCache<2>::instance());
+  clear(detail::FastPlanCache<3>::instance());
+}
+
 /// Ŝ on the grid to within tol·Σ|w_i| by the non-uniform FFT, with a plan cached for
-/// later calls on the same grid and tolerance.
+/// later calls on the same grid and tolerance (clear_fast_plan_cache() releases them).
 template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 Spectrum<Dim> fast_spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid, double tolerance) {
   return (*detail::cached_fast_plan<Dim>(grid, tolerance, detail::as_view(pattern).size()))(pattern);
