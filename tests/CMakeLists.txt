@@ -23,13 +23,16 @@ foreach(name IN LISTS FREQMC_TESTS)
   if(name MATCHES "^test_(fftw|spectrum_fast|power_variance)$")
     target_link_libraries(${name} PRIVATE freqmc::fftw)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+  # One ctest test per TEST_CASE. A name that the Catch command line would split
+  # (',' is escaped, ';' and '[' are not: keep them out of names) matches nothing, and
+  # Catch then exits 0: FAIL_REGULAR_EXPRESSION turns that into a failure.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No tests ran")
 endforeach()
 # The FFT tests again with libfftw3_threads: planning through fftw_make_planner_thread_safe.
 if(TARGET freqmc::fftw_threads)
   add_executable(test_fftw_threads test_fftw.cpp)
   target_link_libraries(test_fftw_threads PRIVATE freqmc::fftw_threads freqmc_project_options Catch2::Catch2WithMain)
-  catch_discover_tests(test_fftw_threads TEST_PREFIX "test_fftw_threads: " PROPERTIES TIMEOUT 600)
+  catch_discover_tests(test_fftw_threads TEST_PREFIX "test_fftw_threads: " PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No tests ran")
 endif()
 
 # Misuse must not compile, and must say what to add: build each file of

@@ -342,7 +342,7 @@ TEST_CASE("Simpson loses to the trapezoid rule on smooth periodic integrands", "
   }
 }
 
-TEST_CASE("per-frequency contributions add up to the error; the worst case bounds it", "[aliasing]") {
+TEST_CASE("per-frequency contributions add up to the error, and the worst case bounds it", "[aliasing]") {
   const auto p = patterns::Jittered<2>{3}(49, 2);
   const auto f = integrands::TrigonometricPolynomial<2>::random(9, 8, 0.1);
   const FrequencyGrid<2> g(9);

@@ -113,7 +113,7 @@ TEST_CASE("plans are cached by their key and refuse misuse with a clear error", 
   CHECK_THROWS_AS(fftw::Plan(fftw::Kind::real_to_complex, {}), freqmc::invalid_argument);
 }
 
-TEST_CASE("a plan FFTW cannot make is an fft_error, not a crash; wisdom round-trips", "[fftw]") {
+TEST_CASE("a plan FFTW cannot make is an fft_error, not a crash, and wisdom round-trips", "[fftw]") {
   // Wisdom-only planning of a size no plan was measured for yields FFTW's NULL plan.
   CHECK_THROWS_AS(fftw::Plan(fftw::Kind::real_to_complex, {4099}, fftw::Rigor::wisdom_only), fft_error);
   // Measure a plan, export the wisdom, forget it, import it: wisdom-only planning works.

@@ -68,7 +68,7 @@ long double bessel_j1_oracle(long double x) {
 
 }  // namespace
 
-TEST_CASE("J1 is within 1e-15 of its envelope on [0, 5000]", "[bessel]") {
+TEST_CASE("J1 is within 1e-15 of its envelope from 0 to 5000", "[bessel]") {
   // The error is measured relative to min(1, √(2/(πx))), the size of J_1 there.
   double worst = 0;
   for (double x = 1e-4; x < 5000; x = x * 1.021 + 0.003) {
@@ -221,7 +221,7 @@ TEST_CASE("the disk's coefficients match a quadrature of its definition", "[disk
   CHECK_THROWS_AS(integrands::Disk(Point<2>(0.5, 0.5), 0.5), freqmc::invalid_argument);
 }
 
-TEST_CASE("separable products multiply values, integrals, coefficients; the tail is rigorous",
+TEST_CASE("separable products multiply values, integrals, coefficients, and the tail is rigorous",
           "[separable]") {
   const auto a = integrands::Gaussian<1>::isotropic(Point<1>(0.2), 0.05);
   const auto b = integrands::TrigonometricPolynomial<1>::random(3, 4, 1.0);

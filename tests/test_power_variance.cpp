@@ -94,7 +94,7 @@ TEST_CASE("running moments merge shards of very different means and scales", "[s
   CHECK(one.fourth_moment() == Approx(a.fourth_moment()).epsilon(n * 0x1.0p-53));
 }
 
-TEST_CASE("normal quantiles over [1e-300, 1), and what lies outside refused", "[statistics]") {
+TEST_CASE("normal quantiles for alpha from 1e-300 up to 1, and what lies outside refused", "[statistics]") {
   // P(|Z| > z) = erfc(z/√2), checked in long double. A relative rounding ε of z moves
   // log P by z²ε: allow 8z²u relative (the root is found to within u·z).
   for (double alpha : {1e-300, 1e-200, 1e-100, 1e-30, 1e-15, 1e-6, 0.05, 0.5, 0.999, 1.0 - 1e-12}) {

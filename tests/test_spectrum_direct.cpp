@@ -107,7 +107,7 @@ TEST_CASE("real frequencies are evaluated with exact phases too", "[direct]") {
   }
 }
 
-TEST_CASE("one point: Ŝ(k) = w e^{-2πi k·x}; the grid is Hermitian; list and grid agree", "[direct]") {
+TEST_CASE("one point: Ŝ(k) = w e^{-2πi k·x}, the grid is Hermitian, list and grid agree", "[direct]") {
   PointMatrix<2> x(2, 1);
   x << 0.123456789, detail::kBelowOne;
   const SamplingPattern<2> p(x, Eigen::VectorXd::Constant(1, -2.5));
