@@ -34,6 +34,19 @@ foreach(name IN LISTS FREQMC_TESTS)
   # Catch then exits 0: FAIL_REGULAR_EXPRESSION turns that into a failure.
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No tests ran")
 endforeach()
+# The bad-input battery (tests/battery/): every public entry point with bad or extreme
+# inputs, each refused with freqmc::invalid_argument or answered correctly (battery.hpp).
+if(TARGET freqmc::fftw)
+  file(GLOB FREQMC_BATTERY CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/battery/test_battery_*.cpp")
+  foreach(source IN LISTS FREQMC_BATTERY)
+    get_filename_component(name "${source}" NAME_WE)
+    add_executable(${name} "${source}")
+    target_link_libraries(${name} PRIVATE freqmc::fftw freqmc_project_options Catch2::Catch2WithMain)
+    target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300 FAIL_REGULAR_EXPRESSION "No tests ran")
+  endforeach()
+endif()
+
 # The FFT tests again with libfftw3_threads: planning through fftw_make_planner_thread_safe.
 if(TARGET freqmc::fftw_threads)
   add_executable(test_fftw_threads test_fftw.cpp)
