@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -178,6 +179,80 @@ TEST_CASE("the fast evaluator's rounding does not grow with the points per cell"
   check_crowded<1>({{{0.25}}, {{10000000}}}, 20, {2e-13, 1e-12});
   check_crowded<2>({{{0.625, 0.375}}, {{1500, 1000}}}, 12, {1e-12, 1e-9});
   check_crowded<3>({{{0.75, 0.3, 0.55}}, {{160, 160, 160}}}, 5, {1e-12});
+}
+
+namespace {
+
+/// Points on the fine grid's nodes x = m/n and cell centres x = (m + ½)/n, and one ulp
+/// either side: there fl(x·n) and the exact product x·n fall on different sides of the
+/// integer (or half-integer) where the leftmost tap ⌈x·n − W/2⌉ changes, so a tap computed
+/// two ways (one fused into an FMA, one rounded first) differs by one row. The bucket sort
+/// and the spreading must agree: otherwise points are written outside their slab.
+/// Each axis draws its coordinate from those values (and 0, and the largest double below
+/// 1); weights of both signs. Checked against the exact evaluator for every (σ, W) a plan
+/// can choose, with tol set to that pair's bound so the plan takes exactly that width.
+/// Allowance: the plan's bound plus the exact evaluator's kDirectAccuracy (1e-13·Σ|w|).
+template <int Dim>
+void check_nodes_and_centres(std::int64_t K, std::size_t N) {
+  const FrequencyGrid<Dim> grid(K);
+  std::vector<int> widths;
+  for (std::size_t si = 0; si < std::size(detail::kUpsampling); ++si)
+    for (int W = detail::kMinWidth; W <= detail::kMaxWidth; ++W) {
+      const double bound = detail::kernel_error_bound(si, W, Dim);
+      if (!(bound >= 1e-14 && bound <= 1e-2)) continue;
+      typename FastSpectrum<Dim>::Options options;
+      options.upsampling = detail::kUpsampling[si];
+      const FastSpectrum<Dim> plan(grid, bound, N, options);
+      if (plan.width() != W) continue;  // a narrower width reaches this bound too
+      widths.push_back(W);
+      const std::int64_t n = plan.fine_size();
+      const double nn = static_cast<double>(n);
+      std::vector<double> values{0.0, detail::kBelowOne};
+      for (std::int64_t m = 0; m < n; ++m)
+        for (double c : {static_cast<double>(m) / nn, (static_cast<double>(m) + 0.5) / nn}) {
+          values.push_back(c);
+          if (c > 0.0) values.push_back(std::nextafter(c, 0.0));
+          if (std::nextafter(c, 1.0) < 1.0) values.push_back(std::nextafter(c, 1.0));
+        }
+      const RandomStream s(2027, static_cast<std::uint64_t>(si * 100 + static_cast<std::size_t>(W)), Dim);
+      PointMatrix<Dim> x(Dim, static_cast<Eigen::Index>(N));
+      Eigen::VectorXd w(static_cast<Eigen::Index>(N));
+      for (std::size_t i = 0; i < N; ++i) {
+        for (int j = 0; j < Dim; ++j)
+          x(j, static_cast<Eigen::Index>(i)) = values[i < values.size() && j == 0 ? i : s.bits(i * Dim + j) % values.size()];
+        w[static_cast<Eigen::Index>(i)] = s.uniform(N * Dim + i) - 0.4;
+      }
+      const SamplingPattern<Dim> p(std::move(x), std::move(w));
+      const double err = relative_error(plan(p), direct_spectrum(p, grid), oracle::mass(p));
+      INFO(Dim << "-D, σ = " << plan.upsampling() << ", W = " << W << ", n = " << n << ": bound " << bound
+               << ", error " << err);
+      CHECK(err <= bound + detail::kDirectAccuracy);
+    }
+  // Every width from the narrowest a tolerance ≤ 1e-2 allows up to the widest.
+  std::sort(widths.begin(), widths.end());
+  widths.erase(std::unique(widths.begin(), widths.end()), widths.end());
+  INFO(Dim << "-D: widths " << widths.front() << " … " << widths.back() << ", " << widths.size() << " of them");
+  CHECK(widths.back() == detail::kMaxWidth);
+  CHECK(widths.size() == static_cast<std::size_t>(detail::kMaxWidth - widths.front() + 1));
+}
+
+}  // namespace
+
+TEST_CASE("points on the fine grid's nodes and cell centres spread correctly, every width, 1-D to 3-D", "[fast][nodes]") {
+  check_nodes_and_centres<1>(40, 3000);
+  check_nodes_and_centres<2>(9, 3000);
+  check_nodes_and_centres<3>(4, 3000);
+  // The library's own regular grids sit on nodes of fine grids that are multiples of their
+  // size: 40³ points with K = 12, through spectrum(), and m² points in 2-D.
+  const auto grid = patterns::regular<3>(40);
+  const FrequencyGrid<3> g(12);
+  CHECK(relative_error(spectrum(grid, g, 1e-9), direct_spectrum(grid, g), 1.0) <= 1e-9 + detail::kDirectAccuracy);
+  for (std::size_t m : {std::size_t{64}, std::size_t{81}, std::size_t{100}}) {
+    const auto regular2 = patterns::regular<2>(m);
+    const FrequencyGrid<2> g2(static_cast<std::int64_t>(m / 2));
+    CHECK(relative_error(spectrum(regular2, g2, 1e-10), direct_spectrum(regular2, g2), 1.0) <=
+          1e-10 + detail::kDirectAccuracy);
+  }
 }
 
 TEST_CASE("the kernel error table bounds the one-point error at random (ξ, δ)", "[fast][kernel]") {

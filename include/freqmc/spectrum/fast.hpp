@@ -44,6 +44,7 @@
 
 #include <Eigen/Core>
 
+#include "freqmc/core/cell.hpp"
 #include "freqmc/core/concepts.hpp"
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
@@ -150,14 +151,18 @@ struct SortedPoints {
   double w(std::size_t i) const noexcept { return records[i * kRecord + Dim]; }
 };
 
-/// Leftmost tap l = ⌈t − W/2⌉ of a point at grid position t = p + e (p = fl(x·n),
-/// e = fma(x, n, −p) exact), and its in-cell offset s = l + W/2 − t ∈ [0, 1].
+/// Leftmost tap l = ⌈p − W/2⌉ of a point at grid position t = p + e (p = fl(x·n),
+/// e = fma(x, n, −p) exact), and its in-cell offset s = l + W/2 − t ∈ [0, 1] (or half an
+/// ulp of p beyond an end when t is that close to a tap's edge: the kernel's polynomials
+/// hold there). The bucket sort and the spreading both call this, and p is
+/// the rounded product in both (core/cell.hpp): a tap fused into an FMA in one place
+/// and not in the other put points one row outside their slab.
 struct Tap {
   std::int64_t left;
   double offset;
 };
 inline Tap leftmost_tap(double x, double n, double half_width) noexcept {
-  const double p = x * n;
+  const double p = rounded_product(x, n);
   const double e = std::fma(x, n, -p);
   const double l = std::ceil(p - half_width);
   return {static_cast<std::int64_t>(l), ((l + half_width) - p) - e};
