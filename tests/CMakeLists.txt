@@ -34,6 +34,18 @@ foreach(name IN LISTS FREQMC_TESTS)
   # Catch then exits 0: FAIL_REGULAR_EXPRESSION turns that into a failure.
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No tests ran")
 endforeach()
+# Determinism in every calling context: built with OpenMP whenever the compiler has it
+# (whatever FREQMC_OPENMP says), so that the README's test command runs the team cases.
+if(TARGET freqmc::fftw)
+  add_executable(test_determinism test_determinism.cpp)
+  target_link_libraries(test_determinism PRIVATE freqmc::fftw freqmc_project_options Catch2::Catch2WithMain)
+  find_package(OpenMP QUIET)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(test_determinism PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+  catch_discover_tests(test_determinism TEST_PREFIX "test_determinism: " PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No tests ran")
+endif()
+
 # The bad-input battery (tests/battery/): every public entry point with bad or extreme
 # inputs, each refused with freqmc::invalid_argument or answered correctly (battery.hpp).
 if(TARGET freqmc::fftw)

@@ -23,8 +23,9 @@
 // (3-D): below kDirectAccuracy = 1e-13·Σ|w_i| (measured: ~10^-17·Σ|w_i|). Beyond
 // 3-D the bound grows like 2^{Dim/2}. The points are cut into a fixed number of
 // segments (a function of the sizes only), each summed alone and then merged in
-// order, so results are bit-identical with and without OpenMP and for any thread
-// count.
+// order, and every matrix product runs on one thread with the same blocking
+// (serial_product_transposed), so results are bit-identical with and without OpenMP,
+// for any thread count, and from inside a caller's parallel region.
 #pragma once
 
 #include <Eigen/Core>
@@ -55,6 +56,34 @@ inline constexpr std::size_t kMaxSegments = 16;      // fixed reduction tree, se
 inline constexpr std::size_t kAccumulatorBudget = std::size_t{256} << 20;  // bytes
 
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// res (rows × cols, column-major, leading dimension rows) = lhs · rhsᵀ, with lhs (rows ×
+/// depth) and rhs (cols × depth) row-major, of outer strides `lhs_stride` and
+/// `rhs_stride`: Eigen's GEMM kernel
+/// on one thread, always. Eigen's product operator would split the product over
+/// omp_get_max_threads() (or Eigen::setNbThreads()) threads when it is not inside an
+/// active parallel region, and block the depth differently for each count; the sums
+/// would then change their order, and their bits, with the caller's thread settings.
+inline void serial_product_transposed(Eigen::Index rows, Eigen::Index cols, Eigen::Index depth, const double* lhs,
+                                      Eigen::Index lhs_stride, const double* rhs, Eigen::Index rhs_stride,
+                                      double* res) {
+  using Eigen::ColMajor;
+  using Eigen::Dynamic;
+  using Eigen::RowMajor;
+  std::fill(res, res + rows * cols, 0.0);  // the kernel adds to res
+  Eigen::internal::gemm_blocking_space<ColMajor, double, double, Dynamic, Dynamic, Dynamic, 1, false> blocking(
+      rows, cols, depth, 1, true);
+  // rhsᵀ is depth × cols column-major with leading dimension rhs_stride.
+#if EIGEN_VERSION_AT_LEAST(3, 3, 90)
+  Eigen::internal::general_matrix_matrix_product<Eigen::Index, double, RowMajor, false, double, ColMajor, false,
+                                                 ColMajor, 1>::run(rows, cols, depth, lhs, lhs_stride, rhs, rhs_stride,
+                                                                   res, 1, rows, 1.0, blocking);
+#else
+  Eigen::internal::general_matrix_matrix_product<Eigen::Index, double, RowMajor, false, double, ColMajor, false,
+                                                 ColMajor>::run(rows, cols, depth, lhs, lhs_stride, rhs, rhs_stride, res,
+                                                                rows, 1.0, blocking);
+#endif
+}
 
 /// Rows [0, count) of `table` get cos(2π·step·k·x_i), rows [count, 2·count) get
 /// sin(2π·step·k·x_i), for k = 0 … count−1 and i < b; each row is `stride` long.
@@ -175,7 +204,6 @@ void accumulate_grid_products(const View& pattern, const GridFactors<Dim>& g, st
                  rc.data(), rs.data(), GridFactors<Dim>::anchor);
 
     const Table row_table(table[0].data(), rows, depth, Eigen::OuterStride<>(static_cast<Eigen::Index>(B)));
-    const Table col_table(table[1].data(), cols, depth, Eigen::OuterStride<>(static_cast<Eigen::Index>(B)));
     for (std::size_t o = 0; o < g.outer(); ++o) {
       // Weights times the rows of the outer factors selected by o.
       std::copy(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(b), scale.begin());
@@ -188,8 +216,8 @@ void accumulate_grid_products(const View& pattern, const GridFactors<Dim>& g, st
       }
       const Eigen::Map<const Eigen::RowVectorXd> s(scale.data(), depth);
       weighted = row_table.array().rowwise() * s.array();
-      Eigen::Map<Eigen::MatrixXd> out(products.data() + o * g.block(), rows, cols);
-      out.noalias() = weighted * col_table.transpose();
+      serial_product_transposed(rows, cols, depth, weighted.data(), depth, table[1].data(),
+                                static_cast<Eigen::Index>(B), products.data() + o * g.block());
     }
     acc.add(products.data());
   }
