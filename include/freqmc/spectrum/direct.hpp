@@ -45,6 +45,7 @@
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/phase.hpp"
 #include "freqmc/core/summation.hpp"
+#include "freqmc/spectrum/weight_scale.hpp"
 
 namespace freqmc {
 namespace detail {
@@ -179,10 +180,10 @@ struct GridFactors {
 };
 
 /// Sums P (all 2^F real products, laid out block by block) over the chunks
-/// [first, last) of the pattern into `acc`.
+/// [first, last) of the pattern into `acc`, with the weights scaled by `weights`.
 template <int Dim, class View>
-void accumulate_grid_products(const View& pattern, const GridFactors<Dim>& g, std::size_t first,
-                              std::size_t last, CompensatedArray& acc) {
+void accumulate_grid_products(const View& pattern, const WeightScale& weights, const GridFactors<Dim>& g,
+                              std::size_t first, std::size_t last, CompensatedArray& acc) {
   constexpr int F = GridFactors<Dim>::kFactors;
   const std::size_t n = pattern.size(), B = GridFactors<Dim>::chunk;
   std::vector<double> x(static_cast<std::size_t>(Dim) * B), w(B), scale(B), rc(B), rs(B);
@@ -198,7 +199,7 @@ void accumulate_grid_products(const View& pattern, const GridFactors<Dim>& g, st
     const auto depth = static_cast<Eigen::Index>(b);  // a short last chunk costs only its points
     for (int j = 0; j < Dim; ++j)
       for (std::size_t i = 0; i < b; ++i) x[j * B + i] = pattern.coordinate(j, begin + i);
-    for (std::size_t i = 0; i < b; ++i) w[i] = pattern.weight(begin + i);
+    for (std::size_t i = 0; i < b; ++i) w[i] = weights.scale(pattern.weight(begin + i));
     for (int f = 0; f < F; ++f)
       trig_table(&x[static_cast<std::size_t>(g.axis[f]) * B], b, g.step[f], g.count[f], table[f].data(), B,
                  rc.data(), rs.data(), GridFactors<Dim>::anchor);
@@ -225,7 +226,7 @@ void accumulate_grid_products(const View& pattern, const GridFactors<Dim>& g, st
 
 /// All real products P for the whole pattern, summed in a fixed order.
 template <int Dim, class View>
-CompensatedArray grid_products(const View& pattern, const GridFactors<Dim>& g) {
+CompensatedArray grid_products(const View& pattern, const WeightScale& weights, const GridFactors<Dim>& g) {
   const std::size_t chunks = (pattern.size() + GridFactors<Dim>::chunk - 1) / GridFactors<Dim>::chunk;
   const std::size_t bytes = 2 * sizeof(double) * g.total();
   const std::size_t segments =
@@ -241,7 +242,7 @@ CompensatedArray grid_products(const View& pattern, const GridFactors<Dim>& g) {
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t>(segments); ++s) {
     const auto seg = static_cast<std::size_t>(s);
     try {
-      accumulate_grid_products<Dim>(pattern, g, seg * chunks / segments, (seg + 1) * chunks / segments,
+      accumulate_grid_products<Dim>(pattern, weights, g, seg * chunks / segments, (seg + 1) * chunks / segments,
                                     partial[seg]);
     } catch (...) {
 #if defined(_OPENMP)
@@ -255,9 +256,11 @@ CompensatedArray grid_products(const View& pattern, const GridFactors<Dim>& g) {
   return std::move(partial[0]);
 }
 
-/// Ŝ on the grid from the real products (see the header comment).
+/// Ŝ on the grid from the real products (see the header comment), the weights' scale
+/// restored.
 template <int Dim>
-void assemble_grid_spectrum(const CompensatedArray& P, const GridFactors<Dim>& g, Spectrum<Dim>& out) {
+void assemble_grid_spectrum(const CompensatedArray& P, const GridFactors<Dim>& g, const WeightScale& weights,
+                            Spectrum<Dim>& out) {
   const std::int64_t K = out.grid().bound();
   const std::size_t rows = g.rows(), block = g.block();
   if constexpr (Dim == 1) {
@@ -268,8 +271,8 @@ void assemble_grid_spectrum(const CompensatedArray& P, const GridFactors<Dim>& g
       const auto at = [&](std::size_t r, std::size_t c) { return P.value(r + rows * c); };
       const double re = at(a, b) - at(a + n0, b + n1);
       const double im = -(at(a + n0, b) + at(a, b + n1));
-      out[static_cast<std::size_t>(K + k)] = {re, im};
-      out[static_cast<std::size_t>(K - k)] = {re, -im};
+      out[static_cast<std::size_t>(K + k)] = weights.restore(std::complex<double>(re, im));
+      out[static_cast<std::size_t>(K - k)] = weights.restore(std::complex<double>(re, -im));
     }
   } else {
     Frequency<Dim> k;
@@ -297,7 +300,7 @@ void assemble_grid_spectrum(const CompensatedArray& P, const GridFactors<Dim>& g
         re += cr * p;
         im += ci * p;
       }
-      out[flat] = {re, im};
+      out[flat] = weights.restore(std::complex<double>(re, im));
       next_frequency<Dim>(k, K);
     }
   }
@@ -337,12 +340,13 @@ class AxisArrays {
   std::vector<double> copy_;
 };
 
-/// Ŝ(ω) = Σ_i w_i e^{−2πi ω·x_i} at one real frequency ω.
+/// Ŝ(ω) = Σ_i w_i e^{−2πi ω·x_i} at one real frequency ω, with the weights scaled by
+/// `weights` (the caller restores the scale).
 template <int Dim>
-std::complex<double> spectrum_at(const double* omega, const AxisArrays<Dim>& pattern) {
+std::complex<double> spectrum_at(const double* omega, const AxisArrays<Dim>& pattern, const WeightScale& weights) {
   constexpr std::size_t kLanes = 8;
   const std::size_t n = pattern.size();
-  const double* const weights = pattern.weights();
+  const double* const given = pattern.weights();
   CompensatedSum re, im;
   double t[kChunk], s[kChunk], c[kChunk], w[kChunk];
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
@@ -353,7 +357,8 @@ std::complex<double> spectrum_at(const double* omega, const AxisArrays<Dim>& pat
       t[i] = phase<Dim>(omega, x);
     }
     for (std::size_t i = 0; i < b; ++i) sincos_turn(t[i], s[i], c[i]);
-    for (std::size_t i = 0; i < b; ++i) w[i] = weights != nullptr ? weights[begin + i] : pattern.uniform_weight();
+    for (std::size_t i = 0; i < b; ++i)
+      w[i] = weights.scale(given != nullptr ? given[begin + i] : pattern.uniform_weight());
     // Fixed lanes: the same order whatever the compiler vectorizes.
     double lane_re[kLanes] = {}, lane_im[kLanes] = {};
     std::size_t i = 0;
@@ -381,10 +386,11 @@ template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 Spectrum<Dim> direct_spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid) {
   detail::require_pattern<Pattern>();
   const auto view = detail::as_view(pattern);
+  const detail::WeightScale weights(view);
   Spectrum<Dim> out(grid);
   const detail::GridFactors<Dim> factors(grid.bound());
-  const detail::CompensatedArray P = detail::grid_products<Dim>(view, factors);
-  detail::assemble_grid_spectrum<Dim>(P, factors, out);
+  const detail::CompensatedArray P = detail::grid_products<Dim>(view, weights, factors);
+  detail::assemble_grid_spectrum<Dim>(P, factors, weights, out);
   return out;
 }
 
@@ -393,6 +399,7 @@ template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 Eigen::VectorXcd direct_spectrum(const Pattern& pattern, const FrequencyList<Dim>& frequencies) {
   detail::require_pattern<Pattern>();
   const auto view = detail::as_view(pattern);
+  const detail::WeightScale weights(view);
   const detail::AxisArrays<Dim> arrays(view);
   Eigen::VectorXcd out(static_cast<Eigen::Index>(frequencies.size()));
 #if defined(_OPENMP)
@@ -401,7 +408,7 @@ Eigen::VectorXcd direct_spectrum(const Pattern& pattern, const FrequencyList<Dim
   for (std::ptrdiff_t m = 0; m < static_cast<std::ptrdiff_t>(frequencies.size()); ++m) {
     double omega[Dim];
     for (int j = 0; j < Dim; ++j) omega[j] = frequencies.component(j, static_cast<std::size_t>(m));
-    out[m] = detail::spectrum_at<Dim>(omega, arrays);
+    out[m] = weights.restore(detail::spectrum_at<Dim>(omega, arrays, weights));
   }
   return out;
 }

@@ -52,6 +52,7 @@
 #include "freqmc/spectrum/fftw.hpp"
 #include "freqmc/spectrum/kernel.hpp"
 #include "freqmc/spectrum/kernel_table.hpp"
+#include "freqmc/spectrum/weight_scale.hpp"
 
 #if defined(_OPENMP)
 #include <omp.h>
@@ -220,13 +221,15 @@ struct SpreadLayout {
   }
 };
 
-/// Counting sort of the pattern into `out` (whose vectors are reused across calls).
+/// Counting sort of the pattern into `out` (whose vectors are reused across calls), the
+/// weights scaled by `weights`.
 /// Within a bucket, points keep their index order whatever the number of threads:
 /// with OpenMP the points are cut into one contiguous range per thread, each range
 /// counted, the offsets laid out bucket by bucket with the ranges in index order, and
 /// each range scattered into its own slots — the same records as the serial sort.
 template <int Dim, class View>
-void sort_by_bucket(const View& pattern, const SpreadLayout<Dim>& layout, SortedPoints<Dim>& out) {
+void sort_by_bucket(const View& pattern, const WeightScale& weights, const SpreadLayout<Dim>& layout,
+                    SortedPoints<Dim>& out) {
   const std::size_t N = pattern.size();
   const double n = static_cast<double>(layout.n), half = 0.5 * layout.width;
   const auto buckets = static_cast<std::size_t>(layout.buckets);
@@ -247,7 +250,7 @@ void sort_by_bucket(const View& pattern, const SpreadLayout<Dim>& layout, Sorted
     for (std::size_t i = first; i < last; ++i) {
       double* const r = records + next[out.bucket[i]]++ * SortedPoints<Dim>::kRecord;
       for (int j = 0; j < Dim; ++j) r[j] = pattern.coordinate(j, i);
-      r[Dim] = pattern.weight(i);
+      r[Dim] = weights.scale(pattern.weight(i));
     }
   };
   int ranges = 1;
@@ -603,7 +606,8 @@ class FastSpectrum {
                              "the fast evaluator's sorted copy of the pattern");
     const auto workspace = acquire();
     detail::SpreadWorkspace<Dim>& ws = *workspace;
-    detail::sort_by_bucket<Dim>(view, layout, ws.sorted);
+    const detail::WeightScale weights(view);
+    detail::sort_by_bucket<Dim>(view, weights, layout, ws.sorted);
     const std::size_t real_size = Dim == 1 ? plan_->real_size() : batched_->real_size();
     const std::size_t complex_size = Dim == 1 ? plan_->complex_size() : batched_->complex_size();
     if (ws.fine.size() != real_size) ws.fine = fftw::AlignedArray<double>(real_size);
@@ -638,7 +642,7 @@ class FastSpectrum {
         factor *= deconvolution_[static_cast<std::size_t>(k[j] < 0 ? -k[j] : k[j])];
       }
       const std::complex<double> b = transformed[static_cast<std::size_t>(index)];
-      out[flat] = factor * (mirror ? std::conj(b) : b);
+      out[flat] = weights.restore(factor * (mirror ? std::conj(b) : b));
     }
     return out;
   }

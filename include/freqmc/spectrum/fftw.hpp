@@ -20,7 +20,9 @@
 // - The lock and the cache are never destroyed (a static destroyed at exit could be
 //   used by a later destructor, e.g. a plan's in another static).
 // - FFTW_ESTIMATE by default; measure or patient planning and wisdom import/export
-//   on request. A plan FFTW cannot make is an exception (fft_error), never a crash.
+//   on request. A plan FFTW cannot make is an exception (fft_error), never a crash;
+//   so are sizes whose arrays overflow or exceed this machine's memory (FFTW aborts the
+//   process when its own allocation fails: freqmc checks before it plans).
 #pragma once
 
 #include <fftw3.h>
@@ -28,6 +30,7 @@
 #include <complex>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -38,13 +41,16 @@
 #include <vector>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/core/frequency.hpp"
 
 namespace freqmc {
 
-/// FFTW failed: a plan it could not make, wisdom it could not read or write.
-class fft_error : public std::runtime_error {
+/// FFTW could not do what was asked: a plan it could not make (no wisdom for a
+/// wisdom_only plan), wisdom it could not read or write. A freqmc::invalid_argument, as
+/// every error of freqmc's entry points is.
+class fft_error : public invalid_argument {
  public:
-  using std::runtime_error::runtime_error;
+  using invalid_argument::invalid_argument;
 };
 
 namespace fftw {
@@ -101,13 +107,27 @@ class PlannerGuard {
   bool ready_ = false;
 };
 
-inline unsigned rigor_flags(Rigor r) noexcept {
+inline unsigned rigor_flags(Rigor r) {
   switch (r) {
+    case Rigor::estimate: return FFTW_ESTIMATE;
     case Rigor::measure: return FFTW_MEASURE;
     case Rigor::patient: return FFTW_PATIENT;
     case Rigor::wisdom_only: return FFTW_ESTIMATE | FFTW_WISDOM_ONLY;
-    default: return FFTW_ESTIMATE;
   }
+  ::freqmc::detail::fail("FFTW planning rigor ", static_cast<int>(r), " is not one of estimate, measure, patient, wisdom_only");
+}
+
+/// Π dims: refuses sizes that are not positive, and products that overflow.
+inline std::size_t transform_size(const std::vector<int>& dims) {
+  if (dims.empty()) ::freqmc::detail::fail("an FFT needs at least one dimension");
+  std::size_t total = 1;
+  for (int d : dims) {
+    if (d < 1) ::freqmc::detail::fail("FFT size ", d, " must be positive");
+    if (total > std::numeric_limits<std::size_t>::max() / static_cast<std::size_t>(d))
+      ::freqmc::detail::fail("an FFT of ", dims.size(), " dimensions of sizes up to ", d, " overflows the address space");
+    total *= static_cast<std::size_t>(d);
+  }
+  return total;
 }
 
 }  // namespace detail
@@ -126,6 +146,7 @@ class AlignedArray {
  public:
   AlignedArray() = default;
   explicit AlignedArray(std::size_t n) : size_(n) {
+    ::freqmc::detail::check_allocation(n, sizeof(T), "an FFT array");
     if (n > 0) {
       data_ = static_cast<T*>(fftw_malloc(sizeof(T) * n));
       if (data_ == nullptr) throw std::bad_alloc();
@@ -145,8 +166,14 @@ class AlignedArray {
   T* data() noexcept { return data_; }
   const T* data() const noexcept { return data_; }
   std::size_t size() const noexcept { return size_; }
-  T& operator[](std::size_t i) noexcept { return data_[i]; }
-  const T& operator[](std::size_t i) const noexcept { return data_[i]; }
+  T& operator[](std::size_t i) {
+    FREQMC_ASSERT(i < size_);
+    return data_[i];
+  }
+  const T& operator[](std::size_t i) const {
+    FREQMC_ASSERT(i < size_);
+    return data_[i];
+  }
 
  private:
   T* data_ = nullptr;
@@ -159,21 +186,24 @@ class Plan {
  public:
   Plan(Kind kind, std::vector<int> dims, Rigor rigor = Rigor::estimate, int threads = 1)
       : kind_(kind), dims_(std::move(dims)) {
-    if (dims_.empty()) ::freqmc::detail::fail("an FFT needs at least one dimension");
-    for (int d : dims_)
-      if (d < 1) ::freqmc::detail::fail("FFT size ", d, " must be positive");
-    if (threads < 1) ::freqmc::detail::fail("FFT thread count ", threads, " must be positive");
-    real_size_ = complex_size_ = 1;
-    for (std::size_t j = 0; j < dims_.size(); ++j) {
-      real_size_ *= static_cast<std::size_t>(dims_[j]);
-      complex_size_ *= j + 1 == dims_.size() && is_real() ? static_cast<std::size_t>(dims_[j] / 2 + 1)
-                                                          : static_cast<std::size_t>(dims_[j]);
-    }
+    if (kind_ != Kind::real_to_complex && kind_ != Kind::complex_to_real && kind_ != Kind::complex_forward &&
+        kind_ != Kind::complex_backward)
+      ::freqmc::detail::fail("FFT kind ", static_cast<int>(kind_), " is not one of real_to_complex, complex_to_real, "
+                             "complex_forward, complex_backward");
+    real_size_ = detail::transform_size(dims_);
+    if (threads < 1 || threads > kMaxThreads)
+      ::freqmc::detail::fail("FFT thread count ", threads, " must lie in [1, ", kMaxThreads, "]");
+    complex_size_ = real_size_ / static_cast<std::size_t>(dims_.back()) *
+                    (is_real() ? static_cast<std::size_t>(dims_.back() / 2 + 1) : static_cast<std::size_t>(dims_.back()));
+    const unsigned flags = detail::rigor_flags(rigor);
+    // The scratch arrays, FFTW's own work space (at most about as much again) and, for
+    // complex transforms, both sides: refused up front, since FFTW aborts where its own
+    // allocation fails.
+    ::freqmc::detail::check_allocation(complex_size_, 4 * sizeof(fftw_complex), "an FFT plan's arrays");
     // Plan on scratch arrays from fftw_malloc: the plan then runs on any array with
     // fftw_malloc's alignment (checked in execute).
     AlignedArray<double> in(is_real() ? real_size_ : 2 * complex_size_);
     AlignedArray<fftw_complex> out(complex_size_);
-    const unsigned flags = detail::rigor_flags(rigor);
     const int rank = static_cast<int>(dims_.size());
     detail::PlannerGuard guard;
 #if defined(FREQMC_FFTW_THREADS)
@@ -195,8 +225,13 @@ class Plan {
                               kind_ == Kind::complex_forward ? FFTW_FORWARD : FFTW_BACKWARD, flags);
         break;
     }
-    if (plan_ == nullptr) throw fft_error("freqmc: FFTW could not make a plan for this transform");
+    if (plan_ == nullptr)
+      throw fft_error(rigor == Rigor::wisdom_only
+                          ? "freqmc: no FFTW wisdom for this transform (Rigor::wisdom_only plans only from imported wisdom)"
+                          : "freqmc: FFTW could not make a plan for this transform");
   }
+  /// The most threads a plan may ask FFTW for.
+  static constexpr int kMaxThreads = 4096;
   Plan(const Plan&) = delete;
   Plan& operator=(const Plan&) = delete;
   ~Plan() {
@@ -270,17 +305,19 @@ class BatchedRealTransform {
 
   explicit BatchedRealTransform(std::vector<int> dims, Rigor rigor = Rigor::estimate) : dims_(std::move(dims)) {
     const int rank = static_cast<int>(dims_.size());
-    if (rank < 2 || rank > 3) ::freqmc::detail::fail("a batched real transform has rank 2 or 3, not ", rank);
-    for (int d : dims_)
-      if (d < 1) ::freqmc::detail::fail("FFT size ", d, " must be positive");
-    real_size_ = complex_size_ = 1;
-    for (int j = 0; j < rank; ++j) {
-      real_size_ *= static_cast<std::size_t>(dims_[j]);
-      complex_size_ *= static_cast<std::size_t>(j + 1 == rank ? dims_[j] / 2 + 1 : dims_[j]);
-    }
+    if (rank < 2 || rank > 3) ::freqmc::detail::fail("a batched real FFT has rank 2 or 3, not ", rank);
+    real_size_ = detail::transform_size(dims_);
+    complex_size_ = real_size_ / static_cast<std::size_t>(dims_.back()) * static_cast<std::size_t>(dims_.back() / 2 + 1);
+    // FFTW takes the distances between transforms as int: in 3-D a plane of the
+    // complex side, dims[1]·(dims[2]/2 + 1) complex values, twice that in doubles.
+    if (rank == 3 && static_cast<std::size_t>(dims_[1]) * static_cast<std::size_t>(dims_[2]) >
+                         static_cast<std::size_t>(std::numeric_limits<int>::max() / 2))
+      ::freqmc::detail::fail("a batched real FFT's planes of ", dims_[1], " × ", dims_[2],
+                             " values exceed FFTW's int distances");
+    const unsigned flags = detail::rigor_flags(rigor);
+    ::freqmc::detail::check_allocation(complex_size_, 3 * sizeof(fftw_complex), "a batched FFT's arrays");
     AlignedArray<double> in(real_size_ + 64);
     AlignedArray<fftw_complex> a(complex_size_ + 8);
-    const unsigned flags = detail::rigor_flags(rigor);
     detail::PlannerGuard guard;
 #if defined(FREQMC_FFTW_THREADS)
     if (guard.threads_ready()) fftw_plan_with_nthreads(1);
@@ -386,7 +423,10 @@ class BatchedRealTransform {
                                   static_cast<int>(p.stride), static_cast<int>(p.in_dist),
                                   reinterpret_cast<fftw_complex*>(a + oo), nullptr, static_cast<int>(p.stride),
                                   static_cast<int>(p.out_dist), FFTW_FORWARD, flags);
-      if (plan == nullptr) throw fft_error("freqmc: FFTW could not make a plan for a batched transform");
+      if (plan == nullptr)
+        throw fft_error(flags & FFTW_WISDOM_ONLY
+                            ? "freqmc: no FFTW wisdom for a batched transform (Rigor::wisdom_only plans only from imported wisdom)"
+                            : "freqmc: FFTW could not make a plan for a batched transform");
       p.plans.push_back({is_rest, cls, plan});
     }
   }
@@ -449,18 +489,19 @@ inline void clear_plan_cache() {
   cache.plans.clear();
 }
 
-/// Adds FFTW wisdom from a file (as written by export_wisdom).
+/// Adds FFTW wisdom from a file (as written by export_wisdom). FFTW's reader checks the
+/// syntax; a file it refuses adds nothing.
 inline void import_wisdom(const std::string& path) {
   detail::PlannerGuard guard;
   if (fftw_import_wisdom_from_filename(path.c_str()) == 0)
-    throw fft_error("freqmc: could not read FFTW wisdom from " + path);
+    throw fft_error("freqmc: could not read FFTW wisdom from '" + path + "' (missing, unreadable, or not FFTW wisdom)");
 }
 
 /// Writes FFTW's accumulated wisdom (plans measured so far) to a file.
 inline void export_wisdom(const std::string& path) {
   detail::PlannerGuard guard;
   if (fftw_export_wisdom_to_filename(path.c_str()) == 0)
-    throw fft_error("freqmc: could not write FFTW wisdom to " + path);
+    throw fft_error("freqmc: could not write FFTW wisdom to '" + path + "'");
 }
 
 }  // namespace fftw
