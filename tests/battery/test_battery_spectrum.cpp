@@ -187,13 +187,16 @@ TEST_CASE("battery: spectra of extreme points and weights", "[battery][spectrum]
              std::abs(v[2] - exact({-6, 6})) <= 2 * detail::kDirectAccuracy * mass;
     });
   }
-  // Σ|w_i| overflows a double: Ŝ(0) and the error bound tol·Σ|w| are not representable.
+  // Σ|w_i| overflows a double: Ŝ(0) and the error bound tol·Σ|w| are not representable
+  // (refused when the pattern is made, before any evaluator sees it).
   {
-    const auto p = make_pattern<1>({{0.1}, {0.2}, {0.3}}, {DBL_MAX, -DBL_MAX, DBL_MAX});
-    run.refuses("direct, Σ|w| overflows", [&] { direct_spectrum(p, FrequencyGrid<1>(4)); }, {"Σ|w_i|"});
-    run.refuses("fast, Σ|w| overflows", [&] { FastSpectrum<1>(FrequencyGrid<1>(4), 1e-6)(p); }, {"Σ|w_i|"});
-    run.refuses("spectrum, Σ|w| overflows", [&] { spectrum(p, FrequencyGrid<1>(4), 1e-6); }, {"Σ|w_i|"});
-    run.refuses("real frequencies, Σ|w| overflows", [&] { direct_spectrum(p, Frequency<1>{3}); }, {"Σ|w_i|"});
+    auto p = [] { return make_pattern<1>({{0.1}, {0.2}, {0.3}}, {DBL_MAX, -DBL_MAX, DBL_MAX}); };
+    run.refuses("direct, Σ|w| overflows", [&] { direct_spectrum(p(), FrequencyGrid<1>(4)); }, {"Σ|w_i|"});
+    run.refuses("fast, Σ|w| overflows", [&] { FastSpectrum<1>(FrequencyGrid<1>(4), 1e-6)(p()); }, {"Σ|w_i|"});
+    const double xy[4] = {0.1, 0.2, 0.3, 0.4}, w[2] = {DBL_MAX, DBL_MAX};
+    run.refuses("spectrum of a view, Σ|w| overflows",
+                [&] { spectrum(SamplingPatternView<2>(xy, 2, PointLayout::by_point, w), FrequencyGrid<2>(4), 1e-6); },
+                {"Σ|w_i|"});
   }
   // All weights zero: a legal pattern whose spectrum is 0.
   {

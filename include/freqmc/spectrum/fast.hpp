@@ -293,12 +293,14 @@ void sort_by_bucket(const View& pattern, const WeightScale& weights, const Sprea
 }
 
 /// Spreads the points of buckets [first, last) into the slab buffer whose row 0 is
-/// row `row0` of the last axis. W taps per axis, padded to Lanes (zero taps).
+/// row `row0` of the last axis and which holds `rows` rows. W taps per axis, padded to
+/// Lanes (zero taps).
 /// Kernel values are computed for batches of kBatch points at once, so that the
 /// Horner chains of different points overlap instead of waiting on each other.
 template <int Dim, int W, int Lanes>
 void spread_slab(const SortedPoints<Dim>& pts, std::size_t first, std::size_t last, std::int64_t row0,
-                 const SpreadLayout<Dim>& layout, const KernelPolynomials& poly, double* buffer) {
+                 [[maybe_unused]] std::int64_t rows, const SpreadLayout<Dim>& layout, const KernelPolynomials& poly,
+                 double* buffer) {
   using Taps = Eigen::Array<double, Lanes, 1>;
   constexpr int kBatch = 8;
   const double n = static_cast<double>(layout.n), half = 0.5 * W;
@@ -314,10 +316,14 @@ void spread_slab(const SortedPoints<Dim>& pts, std::size_t first, std::size_t la
       for (int j = 0; j < Dim; ++j) {
         const Tap t = leftmost_tap(pts.x(j, i + static_cast<std::size_t>(b)), n, half);
         offset[j][b] = t.offset;
-        if (j == Dim - 1)
-          index[b] += (layout.wrap_row(t.left) - row0) * row_cells;
-        else
+        if (j == Dim - 1) {
+          const std::int64_t row = layout.wrap_row(t.left) - row0;
+          FREQMC_ASSERT(row >= 0 && row + (Dim == 1 ? Lanes : W) <= rows);  // the bucket sort's slab
+          index[b] += row * row_cells;
+        } else {
+          FREQMC_ASSERT(t.left + H >= 0 && t.left + H + (j == 0 ? Lanes : W) <= P);
           index[b] += (t.left + H) * (j == 0 ? 1 : P);
+        }
       }
     for (int j = 0; j < Dim; ++j) {
       for (int b = 0; b < kBatch; ++b) kern[j][b] = Eigen::Map<const Taps>(c + degree * Lanes);
@@ -492,7 +498,8 @@ void spread_all(const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout, c
         busiest = std::max(busiest, pts.bucket_start[static_cast<std::size_t>(b + 1)] - pts.bucket_start[static_cast<std::size_t>(b)]);
       if (busiest * static_cast<std::size_t>(overlap) <= kPlainContributions) {
         spread_slab<Dim, W, Lanes>(pts, pts.bucket_start[static_cast<std::size_t>(b0)],
-                                   pts.bucket_start[static_cast<std::size_t>(b1)], row0, layout, poly, buffer.data());
+                                   pts.bucket_start[static_cast<std::size_t>(b1)], row0, rows, layout, poly,
+                                   buffer.data());
         continue;
       }
       // Crowded: spread chunks of at most kChunkPoints points into a scratch
@@ -506,7 +513,7 @@ void spread_all(const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout, c
         if (first == last) continue;
         const Footprint f = footprint(layout, b, row0, rows);
         for (std::size_t q = first; q < last; q += kChunkPoints) {
-          spread_slab<Dim, W, Lanes>(pts, q, std::min(last, q + kChunkPoints), row0, layout, poly, chunk.data());
+          spread_slab<Dim, W, Lanes>(pts, q, std::min(last, q + kChunkPoints), row0, rows, layout, poly, chunk.data());
           merge_footprint(f, layout, chunk.data(), buffer.data(), correction.data());
         }
       }

@@ -7,10 +7,8 @@
 // the end: for ordinary weights the bits are those of the unscaled computation, weights
 // near DBL_MAX no longer overflow the fast path's sums (its fine grid and FFT reach
 // about W^Dim·Σ|w_i|), and subnormal weights keep their digits. Weights below
-// 2^−1074·max|w_i| vanish, an error below 2^−1074·Σ|w_i|.
-//
-// A pattern whose Σ|w_i| overflows a double is refused: neither Ŝ(0) nor the contract
-// tol·Σ|w_i| is representable.
+// 2^−1074·max|w_i| vanish, an error below 2^−1074·Σ|w_i|. (Σ|w_i| itself is finite:
+// patterns refuse weights whose Σ|w_i| overflows, core/pattern.hpp.)
 #pragma once
 
 #include <algorithm>
@@ -18,7 +16,6 @@
 #include <complex>
 #include <cstddef>
 
-#include "freqmc/core/error.hpp"
 
 namespace freqmc {
 namespace detail {
@@ -41,15 +38,6 @@ class WeightScale {
     down_[1] = std::ldexp(1.0, half - exponent_);
     up_[0] = std::ldexp(1.0, half);
     up_[1] = std::ldexp(1.0, exponent_ - half);
-    // Σ|w_i|·2^−e ≤ N is finite; Σ|w_i| itself must be too.
-    double scaled_sum = 0.0;
-    if (pattern.uniform_weights())
-      scaled_sum = static_cast<double>(n) * scale(std::abs(pattern.weight(0)));
-    else
-      for (std::size_t i = 0; i < n; ++i) scaled_sum += scale(std::abs(pattern.weight(i)));
-    if (!std::isfinite(restore(scaled_sum)))
-      fail("the pattern's Σ|w_i| overflows a double (", n, " weights, the largest ", largest,
-           "): Ŝ(0) and the accuracy tol·Σ|w_i| are not representable; scale the weights down");
   }
 
   /// w·2^−e (exact for |w| ≥ 2^(e−1074)).
