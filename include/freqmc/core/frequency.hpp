@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <ostream>
 #include <utility>
 #include <vector>
 
@@ -32,12 +33,47 @@ namespace freqmc {
 template <int Dim>
 using Frequency = std::array<std::int64_t, Dim>;
 
-/// ‖k‖∞ = max_j |k_j|.
+namespace detail {
+
+/// |v| as an unsigned integer, exact for every int64 (|INT64_MIN| = 2^63 has no
+/// signed representation).
+constexpr std::uint64_t magnitude(std::int64_t v) noexcept {
+  return v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+}
+
+/// ‖k‖∞ = max_j |k_j| as an unsigned integer, exact for every k.
+template <int Dim>
+std::uint64_t max_magnitude(const Frequency<Dim>& k) noexcept {
+  std::uint64_t m = 0;
+  for (auto kj : k) m = std::max(m, magnitude(kj));
+  return m;
+}
+
+/// A vector v written as (v_0, …, v_{Dim−1}) in an error message.
+template <class Vector, int Dim>
+struct ComponentsText {
+  const Vector& v;
+  friend std::ostream& operator<<(std::ostream& os, const ComponentsText& t) {
+    os << '(';
+    for (int j = 0; j < Dim; ++j) os << (j == 0 ? "" : ", ") << t.v[j];
+    return os << ')';
+  }
+};
+template <int Dim>
+ComponentsText<Frequency<Dim>, Dim> text(const Frequency<Dim>& k) noexcept {
+  return {k};
+}
+
+}  // namespace detail
+
+/// ‖k‖∞ = max_j |k_j|, saturated at 2^63 − 1: a component INT64_MIN, whose magnitude
+/// 2^63 is not an int64, gives 2^63 − 1, so that comparisons with any bound below
+/// 2^63 − 1 (every grid's K) stay exact. detail::max_magnitude is exact everywhere.
 template <int Dim>
 std::int64_t max_norm(const Frequency<Dim>& k) noexcept {
-  std::int64_t m = 0;
-  for (auto kj : k) m = std::max(m, kj < 0 ? -kj : kj);
-  return m;
+  const std::uint64_t m = detail::max_magnitude<Dim>(k);
+  constexpr auto top = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+  return static_cast<std::int64_t>(m > top ? top : m);
 }
 
 namespace detail {
@@ -99,16 +135,30 @@ class FrequencyGrid {
   std::size_t side() const noexcept { return static_cast<std::size_t>(2 * K_ + 1); }
   std::size_t size() const noexcept { return size_; }
 
-  bool contains(const Frequency<Dim>& k) const noexcept { return max_norm<Dim>(k) <= K_; }
-
-  /// Flat index of k (axis 0 varies fastest).
-  std::size_t index(const Frequency<Dim>& k) const noexcept {
-    std::size_t flat = 0;
-    for (int j = Dim - 1; j >= 0; --j) flat = flat * side() + static_cast<std::size_t>(k[j] + K_);
-    return flat;
+  /// ‖k‖∞ ≤ K, exact for every k (INT64_MIN included).
+  bool contains(const Frequency<Dim>& k) const noexcept {
+    return detail::max_magnitude<Dim>(k) <= static_cast<std::uint64_t>(K_);
   }
 
-  Frequency<Dim> frequency(std::size_t flat) const noexcept {
+  /// Flat index of k (axis 0 varies fastest). Unchecked (FREQMC_ASSERT): k must lie
+  /// in the grid; checked_index() throws otherwise. Unsigned arithmetic: a k outside
+  /// gives a wrong index, never an overflow.
+  std::size_t index(const Frequency<Dim>& k) const {
+    FREQMC_ASSERT(contains(k));
+    std::uint64_t flat = 0;
+    for (int j = Dim - 1; j >= 0; --j)
+      flat = flat * side() + (static_cast<std::uint64_t>(k[j]) + static_cast<std::uint64_t>(K_));
+    return static_cast<std::size_t>(flat);
+  }
+  /// Flat index of k; throws for k outside the grid.
+  std::size_t checked_index(const Frequency<Dim>& k) const {
+    if (!contains(k)) fail_outside(k);
+    return index(k);
+  }
+
+  /// The frequency of flat index `flat` < size() (unchecked, FREQMC_ASSERT).
+  Frequency<Dim> frequency(std::size_t flat) const {
+    FREQMC_ASSERT(flat < size_);
     Frequency<Dim> k{};
     for (int j = 0; j < Dim; ++j) {
       k[j] = static_cast<std::int64_t>(flat % side()) - K_;
@@ -121,18 +171,27 @@ class FrequencyGrid {
   friend bool operator!=(const FrequencyGrid& a, const FrequencyGrid& b) noexcept { return a.K_ != b.K_; }
 
  private:
+  [[noreturn]] void fail_outside(const Frequency<Dim>& k) const {
+    detail::fail("frequency k = ", detail::text<Dim>(k), " has ‖k‖∞ = ", detail::max_magnitude<Dim>(k),
+                 ", outside the grid ‖k‖∞ ≤ K = ", K_);
+  }
+
   std::int64_t K_;
   std::size_t size_ = 0;
 };
 
-/// A list of real frequency vectors, one per column.
+/// A non-empty list of real frequency vectors, one per column, each component finite
+/// with magnitude below 2^48 (where phases k·x are exact, core/phase.hpp).
 template <int Dim>
 class FrequencyList {
+  static_assert(Dim >= 1, "freqmc: a FrequencyList needs a positive dimension");
+
  public:
   static constexpr int dimension = Dim;
   using Matrix = Eigen::Matrix<double, Dim, Eigen::Dynamic>;
 
   explicit FrequencyList(Matrix frequencies) : frequencies_(std::move(frequencies)) {
+    if (frequencies_.cols() == 0) detail::fail("a frequency list needs at least one frequency (M = 0 columns)");
     for (Eigen::Index m = 0; m < frequencies_.cols(); ++m)
       for (int j = 0; j < Dim; ++j)
         if (!std::isfinite(frequencies_(j, m)) || std::abs(frequencies_(j, m)) >= 0x1.0p48)
@@ -144,15 +203,22 @@ class FrequencyList {
 
   std::size_t size() const noexcept { return static_cast<std::size_t>(frequencies_.cols()); }
   const Matrix& frequencies() const noexcept { return frequencies_; }
-  double component(int axis, std::size_t m) const noexcept {
+  /// Component `axis` of frequency m (unchecked, FREQMC_ASSERT).
+  double component(int axis, std::size_t m) const {
+    FREQMC_ASSERT(axis >= 0 && axis < Dim && m < size());
     return frequencies_(axis, static_cast<Eigen::Index>(m));
   }
 
  private:
+  // Checked as integers, so that the message shows the value given, not its rounding.
   static Matrix to_matrix(const std::vector<Frequency<Dim>>& ks) {
     Matrix m(Dim, static_cast<Eigen::Index>(ks.size()));
     for (std::size_t c = 0; c < ks.size(); ++c)
-      for (int j = 0; j < Dim; ++j) m(j, static_cast<Eigen::Index>(c)) = static_cast<double>(ks[c][j]);
+      for (int j = 0; j < Dim; ++j) {
+        if (detail::magnitude(ks[c][j]) >= (std::uint64_t{1} << 48))
+          detail::fail("frequency ", c, ", component ", j, " is ", ks[c][j], ": components must have magnitude below 2^48");
+        m(j, static_cast<Eigen::Index>(c)) = static_cast<double>(ks[c][j]);
+      }
     return m;
   }
   Matrix frequencies_;
@@ -184,10 +250,11 @@ class Spectrum {
     return values_[grid_.index(k)];
   }
   /// Checked access: throws for k outside the grid.
-  const value_type& at(const Frequency<Dim>& k) const {
-    if (!grid_.contains(k)) detail::fail("frequency with ‖k‖∞ = ", max_norm<Dim>(k), " is outside the grid K = ", grid_.bound());
-    return (*this)(k);
-  }
+  value_type& at(const Frequency<Dim>& k) { return values_[grid_.checked_index(k)]; }
+  const value_type& at(const Frequency<Dim>& k) const { return values_[grid_.checked_index(k)]; }
+  /// Checked access by flat index: throws for flat ≥ size().
+  value_type& at_index(std::size_t flat) { return values_[checked_flat(flat)]; }
+  const value_type& at_index(std::size_t flat) const { return values_[checked_flat(flat)]; }
 
   value_type* data() noexcept { return values_.data(); }
   const value_type* data() const noexcept { return values_.data(); }
@@ -201,6 +268,11 @@ class Spectrum {
   }
 
  private:
+  std::size_t checked_flat(std::size_t flat) const {
+    if (flat >= values_.size()) detail::fail("flat index ", flat, " is outside the spectrum of ", values_.size(), " values");
+    return flat;
+  }
+
   FrequencyGrid<Dim> grid_;
   std::vector<value_type> values_;
 };

@@ -6,13 +6,16 @@
 // row: each coordinate axis is one contiguous array, structure of arrays) and
 // its weights (1/N each unless given). SamplingPatternView<Dim> reads a caller's
 // buffers in place, in either layout. Both validate on construction: N > 0,
-// finite coordinates in [0, 1), finite weights, matching sizes.
+// finite coordinates in [0, 1), finite weights whose Σ|w_i| is finite (every
+// spectrum value is bounded by it), matching sizes.
 #pragma once
 
 #include <Eigen/Core>
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <utility>
 
 #include "freqmc/core/error.hpp"
@@ -38,6 +41,11 @@ inline void check_size(std::size_t n) {
   if (n == 0) fail("a sampling pattern needs at least one point (N = 0)");
 }
 
+inline std::size_t checked_point_index(std::size_t i, std::size_t n) {
+  if (i >= n) fail("point index ", i, " is outside the pattern of N = ", n, " points");
+  return i;
+}
+
 template <class Coordinate>
 void check_points(int dim, std::size_t n, const Coordinate& coordinate) {
   for (std::size_t i = 0; i < n; ++i)
@@ -51,8 +59,25 @@ void check_points(int dim, std::size_t n, const Coordinate& coordinate) {
 
 template <class Weight>
 void check_weights(std::size_t n, const Weight& weight) {
-  for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(weight(i))) fail("weight ", i, " is ", weight(i), ": weights must be finite");
+  double mass = 0.0;  // Σ|w_i|: overflows to +inf exactly when the sum exceeds the double range
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = weight(i);
+    if (!std::isfinite(w)) fail("weight ", i, " is ", w, ": weights must be finite");
+    mass += std::abs(w);
+    if (!std::isfinite(mass))
+      fail("the weights' sum of magnitudes Σ|w_i| overflows at weight ", i, " = ", w,
+           ": it must be finite (it bounds every spectrum value)");
+  }
+}
+
+/// Refuses a caller's buffer of n points of `dim` coordinates that no address space
+/// can hold (n·dim doubles overflow Eigen's signed index or the byte count).
+inline void check_buffer_size(int dim, std::size_t n) {
+  const auto limit = static_cast<std::size_t>(std::numeric_limits<std::ptrdiff_t>::max()) / sizeof(double) /
+                     static_cast<std::size_t>(dim);
+  if (n > limit)
+    fail("a pattern view of N = ", n, " points of dimension ", dim, " needs N·", dim,
+         " doubles, more than any address space holds");
 }
 
 }  // namespace detail
@@ -89,11 +114,21 @@ class SamplingPattern {
   std::size_t size() const noexcept { return static_cast<std::size_t>(points_.cols()); }
   const Points& points() const noexcept { return points_; }
   const Eigen::VectorXd& weights() const noexcept { return weights_; }
-  double coordinate(int axis, std::size_t i) const noexcept {
+  /// Coordinate `axis` of point i, weight i, point i: unchecked (FREQMC_ASSERT).
+  double coordinate(int axis, std::size_t i) const {
+    FREQMC_ASSERT(axis >= 0 && axis < Dim && i < size());
     return points_(axis, static_cast<Eigen::Index>(i));
   }
-  double weight(std::size_t i) const noexcept { return weights_[static_cast<Eigen::Index>(i)]; }
-  Point<Dim> point(std::size_t i) const { return points_.col(static_cast<Eigen::Index>(i)); }
+  double weight(std::size_t i) const {
+    FREQMC_ASSERT(i < size());
+    return weights_[static_cast<Eigen::Index>(i)];
+  }
+  Point<Dim> point(std::size_t i) const {
+    FREQMC_ASSERT(i < size());
+    return points_.col(static_cast<Eigen::Index>(i));
+  }
+  /// Point i; throws for i ≥ size().
+  Point<Dim> at(std::size_t i) const { return point(detail::checked_point_index(i, size())); }
   /// True when built without explicit weights (every weight is 1/N).
   bool uniform_weights() const noexcept { return uniform_; }
 
@@ -121,34 +156,50 @@ class SamplingPatternView {
   using Points = Eigen::Map<const PointMatrix<Dim>, Eigen::Unaligned,
                             Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>;
 
+  /// n points at `points` (n·Dim doubles in `layout`) and, unless `weights` is null,
+  /// n weights. Refuses a null point buffer, n = 0, n·Dim doubles beyond any address
+  /// space and a layout that is neither enumerator, before reading anything.
   SamplingPatternView(const double* points, std::size_t n, PointLayout layout,
                       const double* weights = nullptr)
-      : points_(points, Dim, static_cast<Eigen::Index>(n),
-                layout == PointLayout::by_axis
-                    ? Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(static_cast<Eigen::Index>(n), 1)
-                    : Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>(1, Dim)),
-        weights_(weights),
-        uniform_weight_(n > 0 ? 1.0 / static_cast<double>(n) : 0.0) {
-    if (points == nullptr) detail::fail("the point buffer of a pattern view is null");
-    detail::check_size(n);
+      : points_(map(points, n, layout)), weights_(weights), uniform_weight_(1.0 / static_cast<double>(n)) {
     detail::check_points(Dim, n, [&](int j, std::size_t i) { return coordinate(j, i); });
     if (weights_ != nullptr) detail::check_weights(n, [&](std::size_t i) { return weight(i); });
   }
 
   std::size_t size() const noexcept { return static_cast<std::size_t>(points_.cols()); }
   const Points& points() const noexcept { return points_; }
-  double coordinate(int axis, std::size_t i) const noexcept {
+  /// Coordinate `axis` of point i, weight i, point i: unchecked (FREQMC_ASSERT).
+  double coordinate(int axis, std::size_t i) const {
+    FREQMC_ASSERT(axis >= 0 && axis < Dim && i < size());
     return points_(axis, static_cast<Eigen::Index>(i));
   }
-  double weight(std::size_t i) const noexcept {
+  double weight(std::size_t i) const {
+    FREQMC_ASSERT(i < size());
     return weights_ != nullptr ? weights_[i] : uniform_weight_;
   }
-  Point<Dim> point(std::size_t i) const { return points_.col(static_cast<Eigen::Index>(i)); }
+  Point<Dim> point(std::size_t i) const {
+    FREQMC_ASSERT(i < size());
+    return points_.col(static_cast<Eigen::Index>(i));
+  }
+  /// Point i; throws for i ≥ size().
+  Point<Dim> at(std::size_t i) const { return point(detail::checked_point_index(i, size())); }
   bool uniform_weights() const noexcept { return weights_ == nullptr; }
   /// The caller's weight array, or null when the weights are uniform (1/N each).
   const double* weight_data() const noexcept { return weights_; }
 
  private:
+  // The checks that must precede the map (its size is a signed Eigen::Index).
+  static Points map(const double* points, std::size_t n, PointLayout layout) {
+    if (points == nullptr) detail::fail("the point buffer of a pattern view is null");
+    detail::check_size(n);
+    detail::check_buffer_size(Dim, n);
+    if (layout != PointLayout::by_axis && layout != PointLayout::by_point)
+      detail::fail("point layout ", static_cast<int>(layout), " is neither PointLayout::by_axis nor by_point");
+    const auto N = static_cast<Eigen::Index>(n);
+    using Stride = Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>;
+    return Points(points, Dim, N, layout == PointLayout::by_axis ? Stride(N, 1) : Stride(1, Dim));
+  }
+
   friend class SamplingPattern<Dim>;
   struct Trusted {};
   // For SamplingPattern::view(): the owner has validated already.

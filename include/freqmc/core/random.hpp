@@ -82,7 +82,8 @@ class RandomStream {
     if (realization > max_realization) fail_realization(realization);
   }
 
-  /// 64 random bits, value `index` (≤ max_index) of the stream.
+  /// 64 random bits, value `index` ≤ max_index of the stream (unchecked, FREQMC_ASSERT:
+  /// past max_index the counter wraps; checked_bits() throws instead).
   std::uint64_t bits(std::uint64_t index) const {
     FREQMC_ASSERT(index <= max_index);
     const std::uint64_t block = index >> 1;
@@ -94,6 +95,12 @@ class RandomStream {
         {static_cast<std::uint32_t>(seed_), static_cast<std::uint32_t>(seed_ >> 32)});
     const std::size_t half = static_cast<std::size_t>(index & 1u) * 2;
     return (std::uint64_t{out[half]} << 32) | out[half + 1];
+  }
+
+  /// bits(index); throws for index > max_index.
+  std::uint64_t checked_bits(std::uint64_t index) const {
+    if (index > max_index) detail::fail("random stream value index ", index, " is past the stream's last, 2^40 − 1");
+    return bits(index);
   }
 
   /// A double uniform on [0, 1): the top 53 bits of `bits(index)` times 2^-53.
@@ -121,19 +128,23 @@ inline void RandomStream::fail_realization(std::uint64_t realization) {
 
 /// Sequential reader of a RandomStream, for algorithms that consume a variable
 /// number of values (rejection). Deterministic: the same stream gives the same
-/// sequence.
+/// sequence. It reads values first, first + 1, … up to RandomStream::max_index and
+/// refuses to read past it (the counter would wrap to value 0).
 class RandomSequence {
  public:
-  explicit RandomSequence(RandomStream stream, std::uint64_t first = 0) noexcept
-      : stream_(stream), next_(first) {}
+  explicit RandomSequence(RandomStream stream, std::uint64_t first = 0) : stream_(stream), next_(first) {
+    if (first > RandomStream::max_index)
+      detail::fail("a random sequence's first value ", first, " is past the stream's last, 2^40 − 1");
+  }
 
-  std::uint64_t bits() { return stream_.bits(next_++); }
-  double uniform() { return stream_.uniform(next_++); }
+  std::uint64_t bits() { return stream_.bits(take()); }
+  double uniform() { return stream_.uniform(take()); }
 
   /// An integer uniform on [0, n), n ≥ 1, without bias: Lemire's multiply-shift
   /// with rejection (D. Lemire, "Fast random integer generation in an interval",
   /// ACM TOMACS 29(1), 2019).
   std::uint64_t below(std::uint64_t n) {
+    if (n == 0) detail::fail("below(n) draws from [0, n), which is empty for n = 0");
     const std::uint64_t threshold = (0 - n) % n;  // 2^64 mod n
     for (;;) {
       std::uint64_t low = 0;
@@ -142,9 +153,17 @@ class RandomSequence {
     }
   }
 
+  /// The index of the next value to be read (max_index + 1 once the stream is used up).
   std::uint64_t position() const noexcept { return next_; }
 
  private:
+  std::uint64_t take() {
+    if (next_ > RandomStream::max_index)
+      detail::fail("a random sequence read past its stream's last value, 2^40 − 1 (stream seed ", stream_.seed(),
+                   ", realization ", stream_.realization(), ", dimension ", stream_.dimension(), ")");
+    return next_++;
+  }
+
   RandomStream stream_;
   std::uint64_t next_;
 };

@@ -22,8 +22,12 @@ class CompensatedSum {
 
   void add(double x) noexcept {
     const double t = sum_ + x;
-    // The rounding error of sum_ + x, exactly (Fast2Sum on the larger operand).
-    correction_ += std::abs(sum_) >= std::abs(x) ? (sum_ - t) + x : (x - t) + sum_;
+    // The rounding error of sum_ + x, exactly (Fast2Sum on the larger operand). When
+    // t overflows or an operand is infinite there is no rounding error to keep (the
+    // formula would give ∞ − ∞ = NaN): the sum is then ±∞ or NaN as in plain IEEE
+    // arithmetic.
+    const double e = std::abs(sum_) >= std::abs(x) ? (sum_ - t) + x : (x - t) + sum_;
+    correction_ += std::isfinite(t) ? e : 0.0;
     sum_ = t;
   }
   void merge(const CompensatedSum& other) noexcept {
