@@ -6,7 +6,10 @@
 #include <complex>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <type_traits>
 
+#include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
 #include "freqmc/core/phase.hpp"
 #include "freqmc/core/pattern.hpp"
@@ -40,6 +43,51 @@ inline double torus_offset(double x, double c) noexcept {
   double d = x - c;
   d -= std::floor(d + 0.5);
   return d;
+}
+
+/// Refuses a frequency beyond ‖k‖∞ ≤ 2^48 (FrequencyGrid::max_bound), where a
+/// coefficient's phases k·x are no longer exact (core/phase.hpp). `what` names the
+/// integrand.
+template <int Dim>
+void check_coefficient_frequency(const Frequency<Dim>& k, const char* what) {
+  if (max_magnitude<Dim>(k) > static_cast<std::uint64_t>(FrequencyGrid<Dim>::max_bound))
+    fail(what, " coefficient at k = ", text<Dim>(k), ": ‖k‖∞ = ", max_magnitude<Dim>(k),
+         " is beyond 2^48, where the phases k·x are exact");
+}
+
+/// Refuses a negative band in tail_bound(K): the tail Σ_{‖k‖∞>K} is over K ≥ 0.
+inline void check_tail_band(std::int64_t K, const char* what) {
+  if (K < 0) fail(what, " tail bound needs a band K ≥ 0; K = ", K);
+}
+
+/// x written as (x_0, …, x_{Dim−1}) in an error message.
+template <int Dim>
+ComponentsText<Point<Dim>, Dim> point_text(const Point<Dim>& x) noexcept {
+  return {x};
+}
+
+/// x reduced to [0, 1): the periodic extension's argument (x itself on [0, 1); a
+/// tiny negative x whose x + 1 rounds to 1 gives 0, its neighbour on the torus).
+inline double wrap_unit(double x) noexcept {
+  const double t = x - std::floor(x);
+  return t < 1.0 ? t : 0.0;
+}
+
+template <class F>
+struct is_std_function : std::false_type {};
+template <class R, class... A>
+struct is_std_function<std::function<R(A...)>> : std::true_type {};
+
+/// True for a callable that would throw or crash when called: an empty std::function
+/// or a null function pointer.
+template <class F>
+bool is_null_callable(const F& f) noexcept {
+  if constexpr (std::is_pointer_v<F> || std::is_member_pointer_v<F>)
+    return f == nullptr;
+  else if constexpr (is_std_function<F>::value)
+    return !static_cast<bool>(f);
+  else
+    return false;
 }
 
 /// Rigorous upper bound on Σ_{‖k‖∞>K} Π_j g_j(k_j) for non-negative g_j, given

@@ -23,6 +23,8 @@ class Disk {
   static constexpr int dimension = 2;
 
   /// Center c ∈ [0,1)², radius r ∈ (0, 1/2) (so that the disk does not overlap itself).
+  /// A radius so small that r² or πr² underflows gives the zero function consistently
+  /// (f, I and f̂ within 2^-1074 of the exact values).
   Disk(const Point<2>& center, double radius) : center_(center), radius_(radius) {
     for (int j = 0; j < 2; ++j)
       if (!(center[j] >= 0.0 && center[j] < 1.0))
@@ -30,14 +32,17 @@ class Disk {
     if (!(radius > 0.0 && radius < 0.5)) detail::fail("disk radius ", radius, " must lie in (0, 1/2)");
   }
 
+  /// f(x), periodic: any finite x (offsets from the center are taken on the torus).
   double operator()(const Point<2>& x) const noexcept {
     const double dx = detail::torus_offset(x[0], center_[0]), dy = detail::torus_offset(x[1], center_[1]);
     return dx * dx + dy * dy < radius_ * radius_ ? 1.0 : 0.0;
   }
   double integral() const noexcept { return detail::pi * radius_ * radius_; }
   double squared_norm() const noexcept { return integral(); }  // an indicator
+  /// f̂(k) for ‖k‖∞ ≤ 2^48, within about 10^-16 absolutely.
   std::complex<double> coefficient(const Frequency<2>& k) const {
     if (k[0] == 0 && k[1] == 0) return integral();
+    detail::check_coefficient_frequency<2>(k, "disk");
     const double norm = std::hypot(static_cast<double>(k[0]), static_cast<double>(k[1]));
     return radius_ * detail::bessel_j1(2.0 * detail::pi * radius_ * norm) / norm *
            detail::fourier_phasor<2>(k, center_);

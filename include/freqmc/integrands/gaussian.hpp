@@ -29,112 +29,183 @@ class Gaussian {
  public:
   static constexpr int dimension = Dim;
   using Matrix = Eigen::Matrix<double, Dim, Dim>;
+  /// The most terms one evaluation f(x) may sum (images or Fourier modes, whichever
+  /// are fewer): covariances whose evaluation needs more are refused. An isotropic
+  /// Gaussian needs at most 9^Dim for any σ; only condition numbers λ_max/λ_min
+  /// beyond about 10^8 (Dim = 2) reach the limit.
+  static constexpr double max_evaluation_terms = 0x1.0p20;
 
-  /// Center c ∈ [0,1)^Dim and a symmetric positive-definite covariance Σ.
+  /// Center c ∈ [0,1)^Dim and a symmetric positive-definite covariance Σ whose
+  /// integral (2π)^{Dim/2} √det Σ is a normal double, whose inverse is finite and
+  /// whose evaluation needs at most max_evaluation_terms terms. Σ is scaled by a power
+  /// of two 2^e near its largest entry for its eigenvalues, Cholesky factor and inverse
+  /// (exact: the results are those of Σ, without intermediate underflow or overflow),
+  /// and √det Σ = Π_j L_jj is multiplied with separate exponents.
   Gaussian(const Point<Dim>& center, const Matrix& covariance) : center_(center), covariance_(covariance) {
     for (int j = 0; j < Dim; ++j)
       if (!(center[j] >= 0.0 && center[j] < 1.0))
         detail::fail("Gaussian center component ", j, " is ", center[j], ": it must lie in [0, 1)");
-    if (!covariance.allFinite() || (covariance - covariance.transpose()).cwiseAbs().maxCoeff() >
-                                       1e-15 * covariance.cwiseAbs().maxCoeff())
-      detail::fail("a Gaussian's covariance must be finite and symmetric");
-    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(covariance);
-    const double lmin = eigen.eigenvalues().minCoeff(), lmax = eigen.eigenvalues().maxCoeff();
-    if (!(lmin > 0.0)) detail::fail("a Gaussian's covariance must be positive definite; its least eigenvalue is ", lmin);
-    precision_ = covariance.inverse();
-    integral_ = std::pow(2.0 * detail::pi, 0.5 * Dim) * std::sqrt(covariance.determinant());
+    int worst_i = 0, worst_j = 0;  // the most asymmetric pair
+    for (int i = 0; i < Dim; ++i)
+      for (int j = 0; j < Dim; ++j) {
+        if (!std::isfinite(covariance(i, j)))
+          detail::fail("a Gaussian's covariance must be finite; entry (", i, ", ", j, ") is ", covariance(i, j));
+        if (std::abs(covariance(i, j) - covariance(j, i)) > std::abs(covariance(worst_i, worst_j) - covariance(worst_j, worst_i))) {
+          worst_i = i;
+          worst_j = j;
+        }
+      }
+    const double largest = covariance.cwiseAbs().maxCoeff();
+    if (std::abs(covariance(worst_i, worst_j) - covariance(worst_j, worst_i)) > 1e-15 * largest)
+      detail::fail("a Gaussian's covariance must be symmetric; entries (", worst_i, ", ", worst_j, ") and (", worst_j,
+                   ", ", worst_i, ") are ", covariance(worst_i, worst_j), " and ", covariance(worst_j, worst_i));
+    if (!(largest > 0.0)) detail::fail("a Gaussian's covariance is zero: it must be positive definite");
+    int e = 0;
+    std::frexp(largest, &e);
+    e -= e & 1;  // even, so that √(2^{e·Dim}) = 2^{e·Dim/2} is exact
+    scale_exponent_ = e;
+    scaled_ = covariance * std::ldexp(1.0, -e);  // entries of magnitude below 2
+    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(scaled_, Eigen::EigenvaluesOnly);
+    const double lmin = std::ldexp(eigen.eigenvalues().minCoeff(), e), lmax = std::ldexp(eigen.eigenvalues().maxCoeff(), e);
+    const Eigen::LLT<Matrix> cholesky(scaled_);
+    if (!(lmin > 0.0) || cholesky.info() != Eigen::Success)
+      detail::fail("a Gaussian's covariance must be positive definite; its least eigenvalue is ", lmin);
+    // Evaluate by images or by the Fourier series, whichever needs fewer terms
+    // for 10^-17 of the peak: images |n_j| ≤ 1 + √(80 λ_max), modes |k_j| ≤ √(41/(2π² λ_min)).
+    // Counted in double: either count can exceed any integer type.
+    const double images = 1.0 + std::ceil(std::sqrt(80.0 * lmax));
+    const double modes = std::ceil(std::sqrt(41.0 / (2.0 * detail::pi * detail::pi * lmin)));
+    const double image_terms = std::pow(2.0 * images + 1.0, Dim), mode_terms = std::pow(2.0 * modes + 1.0, Dim);
+    if (std::min(image_terms, mode_terms) > max_evaluation_terms)
+      detail::fail("a Gaussian with covariance eigenvalues ", lmin, " to ", lmax, " needs ",
+                   std::min(image_terms, mode_terms), " terms (", image_terms, " images or ", mode_terms,
+                   " Fourier modes) per value, more than 2^20: it is too anisotropic to evaluate");
+    by_images_ = image_terms <= mode_terms;
+    reach_ = static_cast<int>(by_images_ ? images : modes);
+    precision_ = cholesky.solve(Matrix::Identity()) * std::ldexp(1.0, -e);
+    if (!precision_.allFinite())
+      detail::fail("a Gaussian's covariance has least eigenvalue ", lmin, ": its inverse overflows a double");
+    double mantissa = std::pow(2.0 * detail::pi, 0.5 * Dim);
+    long exponent = static_cast<long>(e / 2) * Dim;
+    for (int j = 0; j < Dim; ++j) {
+      int ej = 0, em = 0;
+      mantissa *= std::frexp(cholesky.matrixLLT()(j, j), &ej);
+      mantissa = std::frexp(mantissa, &em);
+      exponent += ej + em;
+    }
+    integral_ = std::ldexp(mantissa, static_cast<int>(std::max(-2000L, std::min(2000L, exponent))));
+    if (!std::isnormal(integral_))
+      detail::fail("a Gaussian's integral (2π)^{Dim/2} √det Σ = ", mantissa, "·2^", exponent, " (eigenvalues ", lmin,
+                   " to ", lmax, ") is outside the normal double range");
     const bool diagonal = (covariance - Matrix(covariance.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0;
     for (int j = 0; j < Dim; ++j)
       // λ_min from the solver is within a few ulps of ‖Σ‖: shrink it by far more.
       decay_[j] = 2.0 * detail::pi * detail::pi * (diagonal ? covariance(j, j) : lmin * (1.0 - 1e-12) - 1e-15 * lmax);
-    if (!diagonal && !(decay_[0] > 0.0)) detail::fail("the Gaussian's covariance is too ill-conditioned for a tail bound");
-    // Evaluate by images or by the Fourier series, whichever needs fewer terms
-    // for 10^-17 of the peak: images |n_j| ≤ 1 + √(80 λ_max), modes |k_j| ≤ √(41/(2π² λ_min)).
-    images_ = 1 + static_cast<int>(std::ceil(std::sqrt(80.0 * lmax)));
-    modes_ = static_cast<int>(std::ceil(std::sqrt(41.0 / (2.0 * detail::pi * detail::pi * lmin))));
+    if (!diagonal && !(decay_[0] > 0.0))
+      detail::fail("a Gaussian's covariance is too ill-conditioned for a tail bound (eigenvalues ", lmin, " to ",
+                   lmax, ")");
   }
 
   /// The isotropic Gaussian of standard deviation sigma on every axis.
   static Gaussian isotropic(const Point<Dim>& center, double sigma) {
     if (!(sigma > 0.0 && std::isfinite(sigma))) detail::fail("Gaussian sigma ", sigma, " must be positive and finite");
+    if (!std::isfinite(sigma * sigma)) detail::fail("Gaussian sigma ", sigma, ": its variance σ² overflows a double");
+    if (!std::isnormal(sigma * sigma))
+      detail::fail("Gaussian sigma ", sigma, ": its variance σ² underflows (below 2^-1022)");
     return Gaussian(center, Matrix::Identity() * (sigma * sigma));
   }
 
-  double operator()(const Point<Dim>& x) const {
-    if (std::pow(2.0 * images_ + 1.0, Dim) <= std::pow(2.0 * modes_ + 1.0, Dim)) return by_images(x);
-    return by_series(x);
-  }
+  /// f(x), periodic: any finite x, within 10^-17 of the peak 1.
+  double operator()(const Point<Dim>& x) const { return by_images_ ? by_images(x) : by_series(x); }
 
   double integral() const noexcept { return integral_; }
 
+  /// f̂(k) for ‖k‖∞ ≤ 2^48.
   std::complex<double> coefficient(const Frequency<Dim>& k) const {
-    Eigen::Matrix<double, Dim, 1> kv;
-    for (int j = 0; j < Dim; ++j) kv[j] = static_cast<double>(k[j]);
-    const double quadratic = kv.dot(covariance_ * kv);
-    return integral_ * std::exp(-2.0 * detail::pi * detail::pi * quadratic) * detail::fourier_phasor<Dim>(k, center_);
+    detail::check_coefficient_frequency<Dim>(k, "Gaussian");
+    return integral_ * std::exp(-2.0 * detail::pi * detail::pi * quadratic(k)) * detail::fourier_phasor<Dim>(k, center_);
   }
 
-  /// ≥ Σ_{‖k‖∞>K} |f̂(k)|, rigorous.
+  /// ≥ Σ_{‖k‖∞>K} |f̂(k)| for K ≥ 0, rigorous. Per axis, the inner sum Σ_{|n|≤K} e^{−bn²}
+  /// is summed to |n| ≤ min(K, 2^16) and, beyond, bounded by the same integral as the
+  /// outer tail; the factors are scaled by I^{1/Dim} so that their products stay
+  /// within the double range whatever σ.
   double tail_bound(std::int64_t K) const {
+    detail::check_tail_band(K, "Gaussian");
+    constexpr std::int64_t kSummed = std::int64_t{1} << 16;
+    const double root = std::pow(integral_, 1.0 / Dim);  // I^{1/Dim}, within 2u
     double inner[Dim], outer[Dim];
     double operations = 0.0;  // the longest chain of roundings, for rounded_up
     for (int j = 0; j < Dim; ++j) {
       const double b = decay_[j];
+      // 2(e^{−b t²} + ∫_t^∞ e^{−b u²} du) ≥ Σ_{|n|≥t} e^{−bn²}: the first term
+      // exactly, the rest under the decreasing integrand.
+      auto beyond = [b](double t) { return 2.0 * std::exp(-b * t * t) + std::sqrt(detail::pi / b) * std::erfc(std::sqrt(b) * t); };
       double s = 1.0;
       std::int64_t n = 1;
-      for (; n <= K; ++n) {
+      const std::int64_t last = std::min(K, kSummed);
+      bool vanished = false;
+      for (; n <= last; ++n) {
         const double term = std::exp(-b * static_cast<double>(n) * static_cast<double>(n));
-        if (term < 1e-300) break;
+        if (term < 1e-300) {
+          vanished = true;
+          break;
+        }
         s += 2.0 * term;
       }
-      operations = std::max(operations, static_cast<double>(n) + 4.0);
-      inner[j] = s;
-      // Σ_{|n|>K} e^{−bn²} ≤ 2(e^{−b(K+1)²} + ∫_{K+1}^∞ e^{−bt²} dt): the first term
-      // exactly, the rest under the decreasing integrand.
-      const double first = static_cast<double>(K) + 1.0;
-      outer[j] = 2.0 * std::exp(-b * first * first) + std::sqrt(detail::pi / b) * std::erfc(std::sqrt(b) * first);
+      if (!vanished && K > last) s += beyond(static_cast<double>(last) + 1.0);
+      operations = std::max(operations, static_cast<double>(n) + 12.0);
+      inner[j] = s * root;
+      outer[j] = beyond(static_cast<double>(K) + 1.0) * root;
     }
-    return detail::rounded_up(integral_ * detail::box_complement_bound<Dim>(inner, outer),
-                              operations + 2.0 * Dim + 8.0);
+    return detail::rounded_up(detail::box_complement_bound<Dim>(inner, outer), operations + 2.0 * Dim + 10.0);
   }
 
   const Point<Dim>& center() const noexcept { return center_; }
   const Matrix& covariance() const noexcept { return covariance_; }
 
  private:
+  /// kᵀΣk, from the scaled Σ (no overflow to ∞ − ∞ for large entries and k).
+  double quadratic(const Frequency<Dim>& k) const {
+    Eigen::Matrix<double, Dim, 1> kv;
+    for (int j = 0; j < Dim; ++j) kv[j] = static_cast<double>(k[j]);
+    return std::ldexp(std::max(0.0, kv.dot(scaled_ * kv)), scale_exponent_);
+  }
   double by_images(const Point<Dim>& x) const {
     Point<Dim> d;
     for (int j = 0; j < Dim; ++j) d[j] = detail::torus_offset(x[j], center_[j]);
-    Eigen::Matrix<int, Dim, 1> n = Eigen::Matrix<int, Dim, 1>::Constant(-images_);
+    Eigen::Matrix<int, Dim, 1> n = Eigen::Matrix<int, Dim, 1>::Constant(-reach_);
     double sum = 0.0;
     for (;;) {
       const Point<Dim> y = d - n.template cast<double>();
       sum += std::exp(-0.5 * y.dot(precision_ * y));
       int j = 0;
-      while (j < Dim && n[j] == images_) n[j++] = -images_;
+      while (j < Dim && n[j] == reach_) n[j++] = -reach_;
       if (j == Dim) return sum;
       ++n[j];
     }
   }
   double by_series(const Point<Dim>& x) const {
     Frequency<Dim> k;
-    k.fill(-modes_);
+    k.fill(-reach_);
     double sum = 0.0;
     for (;;) {
       const std::complex<double> c = coefficient(k), e = std::conj(detail::fourier_phasor<Dim>(k, x));
       sum += c.real() * e.real() - c.imag() * e.imag();
       int j = 0;
-      while (j < Dim && k[j] == modes_) k[j++] = -modes_;
+      while (j < Dim && k[j] == reach_) k[j++] = -reach_;
       if (j == Dim) return sum;
       ++k[j];
     }
   }
 
   Point<Dim> center_;
-  Matrix covariance_, precision_;
+  Matrix covariance_, precision_, scaled_;  // scaled_ = Σ·2^{−scale_exponent_}
+  int scale_exponent_ = 0;
   double integral_ = 0.0;
   double decay_[Dim] = {};
-  int images_ = 1, modes_ = 1;
+  bool by_images_ = true;
+  int reach_ = 1;  // |n_j| or |k_j| ≤ reach_
 };
 
 }  // namespace integrands

@@ -21,6 +21,7 @@
 #include <complex>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -28,6 +29,7 @@
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
 #include "freqmc/core/pattern.hpp"
+#include "freqmc/integrands/detail.hpp"
 #include "freqmc/spectrum/fftw.hpp"
 
 namespace freqmc {
@@ -40,26 +42,53 @@ class Sampled {
  public:
   static constexpr int dimension = Dim;
 
+  /// The largest M: the finer grid's 2M + 1 points per axis are an FFTW size, an int.
+  static constexpr std::int64_t max_samples_per_axis = (std::int64_t{std::numeric_limits<int>::max()} - 1) / 2;
+
   /// The coefficients f̂(k), ‖k‖∞ ≤ K, from M^Dim and (2M + 1)^Dim samples; M = 0
-  /// picks 4(K + 1).
+  /// picks 4(K + 1). Refuses M ≤ 2K, M beyond max_samples_per_axis, sample counts
+  /// beyond this machine's memory, an empty callable, and an f that is not finite at
+  /// a sample (named) or whose transform overflows.
   Sampled(F f, std::int64_t K, std::int64_t M = 0) : f_(std::move(f)), K_(K) {
+    if (detail::is_null_callable(f_)) detail::fail("sampled integrand: the function is empty (null)");
     if (K < 0) detail::fail("sampled integrand band K = ", K, " must be ≥ 0");
-    M_ = M != 0 ? M : 4 * (K + 1);
+    // M > 2K ≥ 0 and 2M + 1 ≤ INT_MAX bound K below max_samples_per_axis / 2.
+    if (K >= max_samples_per_axis / 2)
+      detail::fail("sampled integrand band K = ", K, " needs M > 2K samples per axis, and the finer grid's 2M + 1 ",
+                   "must be an FFT size (at most 2^31 − 1): K must be below ", max_samples_per_axis / 2);
+    if (M < 0) detail::fail("sampled integrand samples per axis M = ", M, " must be positive (or 0: 4(K + 1))");
+    M_ = M != 0 ? M : std::min(4 * (K + 1), max_samples_per_axis);
     if (M_ <= 2 * K) detail::fail("sampled integrand needs M > 2K samples per axis; M = ", M_, ", K = ", K);
+    if (M_ > max_samples_per_axis)
+      detail::fail("sampled integrand samples per axis M = ", M_, ": the finer grid's 2M + 1 = ",
+                   static_cast<std::uint64_t>(M_) * 2 + 1, " exceeds FFTW's largest size, 2^31 − 1");
+    check_samples(M_);
+    check_samples(fine_size());
     const auto coarse = transform(M_);
     fine_ = transform(fine_size());
     const FrequencyGrid<Dim> grid(K);
     for (std::size_t a = 0; a < grid.size(); ++a) {
       const Frequency<Dim> k = grid.frequency(a);
-      aliasing_ = std::max(aliasing_, std::abs(lookup(coarse, M_, k) - lookup(fine_, fine_size(), k)));
+      const double difference = std::abs(lookup(coarse, M_, k) - lookup(fine_, fine_size(), k));
+      if (!std::isfinite(difference))  // std::max would drop a NaN
+        detail::fail("sampled integrand: the transform of f overflows at k = ", detail::text<Dim>(k),
+                     " (|f| too large for the sums of its samples)");
+      aliasing_ = std::max(aliasing_, difference);
     }
   }
 
-  double operator()(const Point<Dim>& x) const { return f_(x); }
+  /// f(x); throws when f(x) is not finite.
+  double operator()(const Point<Dim>& x) const {
+    const double v = static_cast<double>(f_(x));
+    if (!std::isfinite(v)) detail::fail("sampled integrand: f(x) = ", v, " at x = ", detail::point_text<Dim>(x), " is not finite");
+    return v;
+  }
 
   /// f̂(k) from the (2M + 1)^Dim samples, for ‖k‖∞ ≤ K.
   std::complex<double> coefficient(const Frequency<Dim>& k) const {
-    if (max_norm<Dim>(k) > K_) detail::fail("frequency ‖k‖∞ = ", max_norm<Dim>(k), " is beyond the sampled band K = ", K_);
+    if (detail::max_magnitude<Dim>(k) > static_cast<std::uint64_t>(K_))
+      detail::fail("sampled integrand: frequency k = ", detail::text<Dim>(k), " has ‖k‖∞ = ",
+                   detail::max_magnitude<Dim>(k), ", beyond the sampled band K = ", K_);
     return lookup(fine_, fine_size(), k);
   }
   /// f̂(0) by the trapezoid rule on (2M + 1)^Dim points.
@@ -72,6 +101,16 @@ class Sampled {
 
  private:
   std::int64_t fine_size() const noexcept { return 2 * M_ + 1; }
+  /// Refuses M^Dim samples (and as many complex outputs) beyond this machine's memory.
+  static void check_samples(std::int64_t M) {
+    std::size_t count = 1;
+    for (int j = 0; j < Dim; ++j) {
+      if (count > std::numeric_limits<std::size_t>::max() / static_cast<std::size_t>(M))
+        detail::fail("sampled integrand: ", M, "^", Dim, " samples overflow the address space");
+      count *= static_cast<std::size_t>(M);
+    }
+    detail::check_allocation(count, sizeof(double) + sizeof(std::complex<double>), "a sampled integrand's grid");
+  }
   /// r2c of f on the M^Dim grid, scaled by M^{−Dim}; row-major with axis 0 contiguous.
   std::vector<std::complex<double>> transform(std::int64_t M) const {
     const auto plan = fftw::plan(fftw::Kind::real_to_complex, std::vector<int>(Dim, static_cast<int>(M)));
@@ -85,7 +124,11 @@ class Sampled {
         x[j] = static_cast<double>(rest % static_cast<std::size_t>(M)) / static_cast<double>(M);
         rest /= static_cast<std::size_t>(M);
       }
-      values[flat] = static_cast<double>(f_(x)) * scale;
+      const double v = static_cast<double>(f_(x));
+      if (!std::isfinite(v))
+        detail::fail("sampled integrand: f(x) = ", v, " at the sample x = ", detail::point_text<Dim>(x), " of the ", M,
+                     "-point grid is not finite");
+      values[flat] = v * scale;
     }
     plan->execute(values.data(), out.data());
     return {out.data(), out.data() + out.size()};

@@ -6,6 +6,8 @@
 // exactly when every factor has it (a step factor removes the tail bound).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <complex>
 #include <cstddef>
 #include <cstdint>
@@ -28,7 +30,18 @@ class Separable {
  public:
   static constexpr int dimension = static_cast<int>(sizeof...(Factors));
 
-  explicit Separable(Factors... factors) : factors_(std::move(factors)...) {}
+  /// Refuses factors whose product integral or ∫f² overflows a double (the values and
+  /// coefficients are then products beyond the double range too).
+  explicit Separable(Factors... factors) : factors_(std::move(factors)...) {
+    if constexpr ((has_integral_v<Factors> && ...)) {
+      const double I = integral();
+      if (!std::isfinite(I)) detail::fail("the product of a separable integrand's factor integrals is ", I, ": it overflows a double");
+    }
+    if constexpr ((has_squared_norm_v<Factors> && ...)) {
+      const double n2 = squared_norm();
+      if (!std::isfinite(n2)) detail::fail("the product of a separable integrand's factor norms ∫f_j² is ", n2, ": it overflows a double");
+    }
+  }
 
   double operator()(const Point<dimension>& x) const {
     return apply([&](const auto& f, int j) { return f(Point<1>(x[j])); }, 1.0);
@@ -45,19 +58,29 @@ class Separable {
                  std::complex<double>(1.0, 0.0));
   }
 
+  /// ≥ Σ_{‖k‖∞>K} |f̂(k)| for K ≥ 0, from each factor's tail bound (refused when a factor's
+  /// is not a non-negative number). The inner sums B_j run over |n| ≤ min(K, 2^16) and,
+  /// beyond, are bounded by the factor's tail there (an upper bound of B_j keeps the
+  /// expansion an upper bound: it increases with each B_j).
   template <bool B = (has_tail_bound_v<Factors> && ...) && (has_fourier_coefficients_v<Factors> && ...),
             std::enable_if_t<B, int> = 0>
   double tail_bound(std::int64_t K) const {
+    detail::check_tail_band(K, "separable integrand");
+    constexpr std::int64_t kSummed = std::int64_t{1} << 16;
+    const std::int64_t summed = std::min(K, kSummed);
     double inner[dimension], outer[dimension];
     std::size_t j = 0;
     std::apply(
         [&](const auto&... f) {
-          ((inner[j] = inner_l1(f, K), outer[j] = f.tail_bound(K), ++j), ...);
+          ((inner[j] = inner_l1(f, summed), outer[j] = factor_tail(f, K, j),
+            inner[j] += K > summed ? factor_tail(f, summed, j) : 0.0, ++j),
+           ...);
         },
         factors_);
-    // Each inner sum adds 2K + 1 moduli; the expansion has 2^Dim products of Dim factors.
-    return detail::rounded_up(detail::box_complement_bound<dimension>(inner, outer),
-                              2.0 * static_cast<double>(K) + 2.0 + (1u << dimension) + dimension);
+    // Each inner sum adds 2 min(K, 2^16) + 2 moduli; the expansion has 2^Dim products of Dim factors.
+    const double bound = detail::rounded_up(detail::box_complement_bound<dimension>(inner, outer),
+                                            2.0 * static_cast<double>(summed) + 3.0 + (1u << dimension) + dimension);
+    return std::isnan(bound) ? HUGE_VAL : bound;  // 0·∞ from a zero factor beside an infinite tail
   }
 
   template <bool B = (has_squared_norm_v<Factors> && ...), std::enable_if_t<B, int> = 0>
@@ -74,6 +97,14 @@ class Separable {
     int j = 0;
     std::apply([&](const auto&... f) { ((init *= op(f, j++)), ...); }, factors_);
     return init;
+  }
+  template <class F>
+  static double factor_tail(const F& f, std::int64_t K, std::size_t axis) {
+    const double t = static_cast<double>(f.tail_bound(K));
+    if (!(t >= 0.0))
+      detail::fail("factor ", axis, " of a separable integrand gives tail bound ", t, " at K = ", K,
+                   ": a tail bound must be a non-negative number");
+    return t;
   }
   template <class F>
   static double inner_l1(const F& f, std::int64_t K) {

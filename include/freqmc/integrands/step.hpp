@@ -26,20 +26,26 @@ class Box {
   static constexpr int dimension = 1;
 
   /// The indicator of [a, b) on the torus; a, b ∈ [0, 1], a ≠ b (b = 1 is the seam).
+  /// Any such pair is exact: the length b − a (or 1 − (a − b)) rounds once, the
+  /// coefficients are within a few units of 2^-53 of 1/(π|k|) absolutely.
   Box(double a, double b) : a_(a), b_(b == 1.0 ? 0.0 : b), length_(b > a ? b - a : 1.0 - (a - b)) {
     if (!(a >= 0.0 && a < 1.0)) detail::fail("box start a = ", a, " must lie in [0, 1)");
     if (!(b >= 0.0 && b <= 1.0)) detail::fail("box end b = ", b, " must lie in [0, 1]");
-    if (a_ == b_) detail::fail("box [", a, ", ", b, ") is empty or the whole torus");
+    if (a == b) detail::fail("box [", a, ", ", b, ") with a = b is empty");
+    if (a_ == b_) detail::fail("box [", a, ", ", b, ") is the whole torus (b = 1 is the seam 0)");
   }
 
+  /// f(x), periodic: x is reduced to [0, 1) first (x itself there).
   double operator()(const Point<1>& x) const noexcept {
-    const double t = x[0];
+    const double t = detail::wrap_unit(x[0]);
     return (a_ < b_ ? (t >= a_ && t < b_) : (t >= a_ || t < b_)) ? 1.0 : 0.0;
   }
   double integral() const noexcept { return length_; }
   double squared_norm() const noexcept { return length_; }  // ∫ f² = ∫ f for an indicator
+  /// f̂(k) for |k| ≤ 2^48.
   std::complex<double> coefficient(const Frequency<1>& k) const {
     if (k[0] == 0) return length_;
+    detail::check_coefficient_frequency<1>(k, "box");
     const double kd = static_cast<double>(k[0]);
     const std::complex<double> difference =
         detail::unit_phasor(detail::phase(kd, a_)) - detail::unit_phasor(detail::phase(kd, b_));

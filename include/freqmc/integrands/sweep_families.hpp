@@ -48,6 +48,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdint>
+#include <string>
 
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
@@ -172,15 +173,22 @@ class HalfPlane {
  public:
   static constexpr int dimension = 2;
 
-  /// The half-plane on the side of `normal` (any finite non-zero vector; it is
-  /// normalized) of the line through `point` (any finite point, inside the square or
-  /// not: a line that misses the square gives I = 0 or I = 1).
+  /// The half-plane on the side of `normal` (any finite non-zero vector, subnormal to
+  /// DBL_MAX; it is normalized after an exact scaling by a power of two, so that its
+  /// length neither overflows nor underflows) of the line through `point` (any finite
+  /// point, inside the square or not: a line that misses the square gives I = 0 or
+  /// I = 1; a point far from the square, |p| ≫ 1, places the line within a few units
+  /// of 2^-53·|p|₁).
   HalfPlane(const Point<2>& normal, const Point<2>& point) : point_(point) {
     if (!normal.allFinite()) detail::fail("half-plane normal (", normal[0], ", ", normal[1], ") is not finite");
     if (!point.allFinite()) detail::fail("half-plane point (", point[0], ", ", point[1], ") is not finite");
-    const double length = std::hypot(normal[0], normal[1]);
-    if (!(length > 0.0)) detail::fail("half-plane normal must be non-zero");
-    normal_ = Point<2>(normal[0] / length, normal[1] / length);
+    const double largest = std::max(std::abs(normal[0]), std::abs(normal[1]));
+    if (!(largest > 0.0)) detail::fail("half-plane normal (", normal[0], ", ", normal[1], ") must be non-zero");
+    int e = 0;
+    std::frexp(largest, &e);
+    const Point<2> scaled(std::ldexp(normal[0], -e), std::ldexp(normal[1], -e));  // largest in [1/2, 1)
+    const double length = std::hypot(scaled[0], scaled[1]);
+    normal_ = Point<2>(scaled[0] / length, scaled[1] / length);
     polygon_ = detail::clip_unit_square(normal_[0], normal_[1], point_[0], point_[1]);
     area_ = detail::polygon_area(polygon_);
   }
@@ -191,14 +199,20 @@ class HalfPlane {
     return HalfPlane(Point<2>(std::cos(theta), std::sin(theta)), point);
   }
 
+  /// f(x), periodic: x is reduced to [0, 1)² first (x itself there).
   double operator()(const Point<2>& x) const noexcept {
-    return std::fma(normal_[0], x[0] - point_[0], normal_[1] * (x[1] - point_[1])) >= 0.0 ? 1.0 : 0.0;
+    const double x0 = detail::wrap_unit(x[0]), x1 = detail::wrap_unit(x[1]);
+    return std::fma(normal_[0], x0 - point_[0], normal_[1] * (x1 - point_[1])) >= 0.0 ? 1.0 : 0.0;
   }
   /// The area of the polygon the half-plane cuts from the unit square.
   double integral() const noexcept { return area_; }
   double squared_norm() const noexcept { return area_; }  // an indicator
   /// ∫_P e^{−2πik·x} dx, P the polygon: the coefficient of the periodized indicator.
-  std::complex<double> coefficient(const Frequency<2>& k) const { return detail::polygon_coefficient(polygon_, k); }
+  /// For ‖k‖∞ ≤ 2^48.
+  std::complex<double> coefficient(const Frequency<2>& k) const {
+    detail::check_coefficient_frequency<2>(k, "half-plane");
+    return detail::polygon_coefficient(polygon_, k);
+  }
 
   /// The unit normal n.
   const Point<2>& normal() const noexcept { return normal_; }
@@ -224,6 +238,8 @@ class BilinearRamp {
  public:
   static constexpr int dimension = 2;
 
+  /// Refuses coefficients that are not finite, or whose values, integral or ∫f²
+  /// overflow a double (|a| + |b| + |c| + |d| bounds |f| on the square).
   BilinearRamp(double a, double b, double c, double d) : a_(a), b_(b), c_(c), d_(d) {
     if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c) || !std::isfinite(d))
       detail::fail("bilinear ramp coefficients (", a, ", ", b, ", ", c, ", ", d, ") must be finite");
@@ -234,10 +250,15 @@ class BilinearRamp {
     mean_ = mean.value();
     slope_x_ = b + 0.5 * d;
     slope_y_ = c + 0.5 * d;
+    if (!std::isfinite(std::abs(a) + std::abs(b) + std::abs(c) + std::abs(d)) || !std::isfinite(squared_norm()))
+      detail::fail("bilinear ramp coefficients (", a, ", ", b, ", ", c, ", ", d,
+                   "): its values or its ∫f² overflow a double");
   }
 
+  /// f(x), periodic: x is reduced to [0, 1)² first (x itself there).
   double operator()(const Point<2>& x) const noexcept {
-    return std::fma(std::fma(d_, x[0], c_), x[1], std::fma(b_, x[0], a_));
+    const double x0 = detail::wrap_unit(x[0]), x1 = detail::wrap_unit(x[1]);
+    return std::fma(std::fma(d_, x0, c_), x1, std::fma(b_, x0, a_));
   }
   /// a + b/2 + c/2 + d/4.
   double integral() const noexcept { return mean_; }
@@ -245,6 +266,7 @@ class BilinearRamp {
   double squared_norm() const noexcept {
     return mean_ * mean_ + (slope_x_ * slope_x_ + slope_y_ * slope_y_) / 12.0 + d_ * d_ / 144.0;
   }
+  /// f̂(k) for every k (no phase: exact at INT64_MIN too).
   std::complex<double> coefficient(const Frequency<2>& k) const noexcept {
     const double kx = static_cast<double>(k[0]), ky = static_cast<double>(k[1]);
     if (k[0] == 0 && k[1] == 0) return mean_;
@@ -293,11 +315,36 @@ struct RandomGaussian {
   double sigma_min = 0.05;
   double sigma_max = 0.3;
 
-  /// Member `index` (≤ 2^48 − 1) of the family.
+  /// The largest sigma_max / sigma_min: a rotated covariance of condition number
+  /// (σ₂/σ₁)² ≤ 10^12 keeps its least eigenvalue within 10^-4 relatively after the
+  /// rounding of its entries (u·σ₂² against σ₁²), so that every member is positive
+  /// definite with a tail bound.
+  static constexpr double max_scale_ratio = 1e6;
+
+  /// Member `index` (≤ 2^48 − 1) of the family. Refuses scales that are not ordered
+  /// and positive, whose ratio exceeds max_scale_ratio, or for which the extreme
+  /// members (isotropic at either end, diag(sigma_min², sigma_max²)) would be refused
+  /// by Gaussian: every member then lies between them (its integral, inverse and
+  /// evaluation cost are monotone in σ₁ and σ₂).
   Gaussian<2> operator()(std::uint64_t index) const {
     if (!(sigma_min > 0.0 && sigma_min <= sigma_max && std::isfinite(sigma_max)))
       detail::fail("random Gaussian scales need 0 < sigma_min ≤ sigma_max < ∞; they are [", sigma_min, ", ",
                    sigma_max, "]");
+    if (sigma_max > max_scale_ratio * sigma_min)
+      detail::fail("random Gaussian scales [", sigma_min, ", ", sigma_max, "] have a ratio sigma_max/sigma_min = ",
+                   sigma_max / sigma_min, " beyond 10^6");
+    try {
+      (void)Gaussian<2>::isotropic(Point<2>(0.0, 0.0), sigma_min);
+      (void)Gaussian<2>::isotropic(Point<2>(0.0, 0.0), sigma_max);
+      Eigen::Matrix2d extreme = Eigen::Matrix2d::Zero();
+      extreme(0, 0) = sigma_min * sigma_min;
+      extreme(1, 1) = sigma_max * sigma_max;
+      (void)Gaussian<2>(Point<2>(0.0, 0.0), extreme);
+    } catch (const invalid_argument& e) {
+      const std::string why = e.what(), prefix = "freqmc: ";
+      detail::fail("random Gaussian scales [", sigma_min, ", ", sigma_max, "]: ",
+                   why.compare(0, prefix.size(), prefix) == 0 ? why.substr(prefix.size()) : why);
+    }
     const RandomStream s = detail::family_stream("random Gaussian", seed, index, detail::kGaussianTag);
     double sine, cosine;
     detail::sincos_turn(0.5 * s.uniform(0), sine, cosine);

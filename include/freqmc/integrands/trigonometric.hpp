@@ -39,12 +39,17 @@ class TrigonometricPolynomial {
   /// −k) has its coefficients added.
   TrigonometricPolynomial(double mean, const std::vector<Term>& terms) : mean_(mean) {
     if (!std::isfinite(mean)) detail::fail("trigonometric polynomial mean ", mean, " is not finite");
-    for (const Term& t : terms) {
-      if (max_norm<Dim>(t.k) == 0) detail::fail("a term's frequency must be non-zero (the mean is f̂(0))");
-      if (max_norm<Dim>(t.k) >= FrequencyGrid<Dim>::max_bound)
-        detail::fail("a term's frequency ‖k‖∞ = ", max_norm<Dim>(t.k), " must be below 2^48");
+    terms_.reserve(terms.size());
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      const Term& t = terms[i];
+      const std::uint64_t norm = detail::max_magnitude<Dim>(t.k);
+      if (norm == 0) detail::fail("term ", i, "'s frequency must be non-zero (the mean is f̂(0))");
+      if (norm >= static_cast<std::uint64_t>(FrequencyGrid<Dim>::max_bound))
+        detail::fail("term ", i, "'s frequency k = ", detail::text<Dim>(t.k), " has ‖k‖∞ = ", norm,
+                     ": it must be below 2^48");
       if (!std::isfinite(t.coefficient.real()) || !std::isfinite(t.coefficient.imag()))
-        detail::fail("a term's coefficient is not finite");
+        detail::fail("term ", i, "'s coefficient (", t.coefficient.real(), ", ", t.coefficient.imag(),
+                     ") is not finite");
       terms_.push_back(canonical(t));
     }
     std::sort(terms_.begin(), terms_.end(), [](const Term& a, const Term& b) { return a.k < b.k; });
@@ -65,6 +70,11 @@ class TrigonometricPolynomial {
       s.add(by_norm_[i].second);
       suffix_[i] = s.value();
     }
+    // |f| ≤ Σ|f̂(k)| and ∫f² = Σ|f̂(k)|²: both must be doubles for values, tails and
+    // norms to be (merged coefficients can overflow too).
+    if (!std::isfinite(l1_norm()) || !std::isfinite(squared_norm()))
+      detail::fail("trigonometric polynomial with mean ", mean_, " and Σ_{k≠0} |f̂(k)| = ", suffix_[0],
+                   ": its ℓ1 norm Σ|f̂(k)| or its ∫f² = Σ|f̂(k)|² overflows a double");
   }
 
   double operator()(const Point<Dim>& x) const {
@@ -78,8 +88,11 @@ class TrigonometricPolynomial {
 
   double integral() const noexcept { return mean_; }
 
+  /// f̂(k), exact for every k (0 off the terms, INT64_MIN included).
   std::complex<double> coefficient(const Frequency<Dim>& k) const {
-    if (max_norm<Dim>(k) == 0) return mean_;
+    const std::uint64_t norm = detail::max_magnitude<Dim>(k);
+    if (norm == 0) return mean_;
+    if (norm >= static_cast<std::uint64_t>(FrequencyGrid<Dim>::max_bound)) return 0.0;  // no term there
     const bool flipped = !is_canonical(k);
     const Frequency<Dim> key = flipped ? negated(k) : k;
     const auto it = std::lower_bound(terms_.begin(), terms_.end(), key,
@@ -88,9 +101,10 @@ class TrigonometricPolynomial {
     return flipped ? std::conj(it->coefficient) : it->coefficient;
   }
 
-  /// Σ_{‖k‖∞>K} |f̂(k)|, rounded up (moduli within 2u, a compensated sum); exactly 0
-  /// once K ≥ band().
+  /// Σ_{‖k‖∞>K} |f̂(k)| for K ≥ 0, rounded up (moduli within 2u, a compensated sum);
+  /// exactly 0 once K ≥ band().
   double tail_bound(std::int64_t K) const {
+    detail::check_tail_band(K, "trigonometric polynomial");
     const auto it = std::upper_bound(by_norm_.begin(), by_norm_.end(), std::pair<std::int64_t, double>(K, HUGE_VAL));
     const double tail = suffix_[static_cast<std::size_t>(it - by_norm_.begin())];
     return tail == 0.0 ? 0.0 : detail::rounded_up(tail, 4);
@@ -114,6 +128,7 @@ class TrigonometricPolynomial {
   /// |f − mean| ≤ 1).
   static TrigonometricPolynomial random(std::int64_t band, std::uint64_t seed, double mean = 0.0) {
     if (band < 1) detail::fail("a random trigonometric polynomial needs band ≥ 1; band = ", band);
+    check_enumeration(band, "a random trigonometric polynomial's band");
     RandomSequence rng(RandomStream(seed, 0, 0, StreamDomain::integrand));
     std::vector<Term> terms;
     double total = 0.0;
@@ -128,9 +143,11 @@ class TrigonometricPolynomial {
   }
 
   /// Calls visit(k) for every k with ‖k‖∞ ≤ band in the half space whose first
-  /// non-zero component is positive (one of each pair ±k).
+  /// non-zero component is positive (one of each pair ±k); 0 ≤ band < 2^48.
   template <class Visit>
   static void for_each_half_space_frequency(std::int64_t band, Visit&& visit) {
+    if (band < 0 || band >= FrequencyGrid<Dim>::max_bound)
+      detail::fail("half-space frequency band ", band, " must lie in [0, 2^48)");
     Frequency<Dim> k;
     k.fill(-band);
     for (;;) {
@@ -140,6 +157,20 @@ class TrigonometricPolynomial {
       if (j == Dim) return;
       ++k[j];
     }
+  }
+
+  /// Refuses, before enumerating anything, a band whose ((2 band + 1)^Dim − 1)/2 terms
+  /// (held about three times while the polynomial is built) exceed this machine's
+  /// memory. `what` names the parameter.
+  static void check_enumeration(std::int64_t band, const char* what) {
+    if (band >= FrequencyGrid<Dim>::max_bound) detail::fail(what, " = ", band, " must be below 2^48");
+    const double terms = 0.5 * std::pow(2.0 * static_cast<double>(band) + 1.0, Dim);  // within rounding
+    const double bytes = terms * static_cast<double>(3 * sizeof(Term) + sizeof(std::pair<std::int64_t, double>) +
+                                                     sizeof(double));
+    const std::size_t memory = detail::physical_memory();
+    if (bytes >= 0x1.0p63 || (memory != 0 && bytes > static_cast<double>(memory)))
+      detail::fail(what, " = ", band, " gives ((2·", band, " + 1)^", Dim, " − 1)/2 ≈ ", terms, " terms, ", bytes,
+                   " bytes to build: more than this machine's ", memory, " bytes of memory");
   }
 
  private:
@@ -173,7 +204,9 @@ TrigonometricPolynomial<Dim> power_law(double alpha, std::int64_t cutoff, std::u
                                        double amplitude = 1.0, double mean = 0.0) {
   if (!std::isfinite(alpha) || alpha < 0) detail::fail("power-law exponent α = ", alpha, " must be finite and ≥ 0");
   if (cutoff < 1) detail::fail("power-law cutoff ", cutoff, " must be ≥ 1");
+  if (!std::isfinite(amplitude)) detail::fail("power-law amplitude ", amplitude, " is not finite");
   using Poly = TrigonometricPolynomial<Dim>;
+  Poly::check_enumeration(cutoff, "power-law cutoff");
   RandomSequence rng(RandomStream(seed, 0, 0, StreamDomain::integrand));
   std::vector<typename Poly::Term> terms;
   const double c2 = static_cast<double>(cutoff) * static_cast<double>(cutoff);
