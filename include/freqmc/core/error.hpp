@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cassert>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,17 @@ class invalid_argument : public std::invalid_argument {
 };
 
 namespace detail {
+
+/// A vector v written as (v_0, …, v_{Dim−1}) in a message (see detail::text).
+template <class Vector, int Dim>
+struct ComponentsText {
+  const Vector& v;
+  friend std::ostream& operator<<(std::ostream& os, const ComponentsText& t) {
+    os << '(';
+    for (int j = 0; j < Dim; ++j) os << (j == 0 ? "" : ", ") << t.v[j];
+    return os << ')';
+  }
+};
 
 /// Builds a message from its parts (numbers printed with 17 significant digits)
 /// and throws freqmc::invalid_argument.

@@ -17,7 +17,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <ostream>
 #include <utility>
 #include <vector>
 
@@ -49,16 +48,7 @@ std::uint64_t max_magnitude(const Frequency<Dim>& k) noexcept {
   return m;
 }
 
-/// A vector v written as (v_0, …, v_{Dim−1}) in an error message.
-template <class Vector, int Dim>
-struct ComponentsText {
-  const Vector& v;
-  friend std::ostream& operator<<(std::ostream& os, const ComponentsText& t) {
-    os << '(';
-    for (int j = 0; j < Dim; ++j) os << (j == 0 ? "" : ", ") << t.v[j];
-    return os << ')';
-  }
-};
+/// k written as (k_0, …, k_{Dim−1}) in an error message.
 template <int Dim>
 ComponentsText<Frequency<Dim>, Dim> text(const Frequency<Dim>& k) noexcept {
   return {k};

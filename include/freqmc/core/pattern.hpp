@@ -37,6 +37,12 @@ enum class PointLayout {
 
 namespace detail {
 
+/// x written as (x_0, …, x_{Dim−1}) in an error message.
+template <int Dim>
+ComponentsText<Point<Dim>, Dim> text(const Point<Dim>& x) noexcept {
+  return {x};
+}
+
 inline void check_size(std::size_t n) {
   if (n == 0) fail("a sampling pattern needs at least one point (N = 0)");
 }

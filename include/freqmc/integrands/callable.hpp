@@ -32,7 +32,7 @@ class Callable {
   /// f(x); throws when f(x) is not finite.
   double operator()(const Point<Dim>& x) const {
     const double v = static_cast<double>(f_(x));
-    if (!std::isfinite(v)) detail::fail("callable integrand: f(x) = ", v, " at x = ", detail::point_text<Dim>(x), " is not finite");
+    if (!std::isfinite(v)) detail::fail("callable integrand: f(x) = ", v, " at x = ", detail::text<Dim>(x), " is not finite");
     return v;
   }
 

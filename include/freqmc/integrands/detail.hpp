@@ -60,17 +60,19 @@ inline void check_tail_band(std::int64_t K, const char* what) {
   if (K < 0) fail(what, " tail bound needs a band K ≥ 0; K = ", K);
 }
 
-/// x written as (x_0, …, x_{Dim−1}) in an error message.
-template <int Dim>
-ComponentsText<Point<Dim>, Dim> point_text(const Point<Dim>& x) noexcept {
-  return {x};
-}
-
 /// x reduced to [0, 1): the periodic extension's argument (x itself on [0, 1); a
 /// tiny negative x whose x + 1 rounds to 1 gives 0, its neighbour on the torus).
 inline double wrap_unit(double x) noexcept {
   const double t = x - std::floor(x);
   return t < 1.0 ? t : 0.0;
+}
+
+/// Each coordinate of x reduced to [0, 1) by wrap_unit.
+template <int Dim>
+Point<Dim> wrap_point(const Point<Dim>& x) noexcept {
+  Point<Dim> y;
+  for (int j = 0; j < Dim; ++j) y[j] = wrap_unit(x[j]);
+  return y;
 }
 
 template <class F>

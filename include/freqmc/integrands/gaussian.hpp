@@ -115,8 +115,12 @@ class Gaussian {
     return Gaussian(center, Matrix::Identity() * (sigma * sigma));
   }
 
-  /// f(x), periodic: any finite x, within 10^-17 of the peak 1.
-  double operator()(const Point<Dim>& x) const { return by_images_ ? by_images(x) : by_series(x); }
+  /// f(x), periodic: any finite x, reduced to [0, 1)^Dim first (x itself there);
+  /// within 10^-17 of the peak 1.
+  double operator()(const Point<Dim>& x) const {
+    const Point<Dim> y = detail::wrap_point<Dim>(x);
+    return by_images_ ? by_images(y) : by_series(y);
+  }
 
   double integral() const noexcept { return integral_; }
 

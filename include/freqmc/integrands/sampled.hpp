@@ -80,7 +80,7 @@ class Sampled {
   /// f(x); throws when f(x) is not finite.
   double operator()(const Point<Dim>& x) const {
     const double v = static_cast<double>(f_(x));
-    if (!std::isfinite(v)) detail::fail("sampled integrand: f(x) = ", v, " at x = ", detail::point_text<Dim>(x), " is not finite");
+    if (!std::isfinite(v)) detail::fail("sampled integrand: f(x) = ", v, " at x = ", detail::text<Dim>(x), " is not finite");
     return v;
   }
 
@@ -126,7 +126,7 @@ class Sampled {
       }
       const double v = static_cast<double>(f_(x));
       if (!std::isfinite(v))
-        detail::fail("sampled integrand: f(x) = ", v, " at the sample x = ", detail::point_text<Dim>(x), " of the ", M,
+        detail::fail("sampled integrand: f(x) = ", v, " at the sample x = ", detail::text<Dim>(x), " of the ", M,
                      "-point grid is not finite");
       values[flat] = v * scale;
     }

@@ -77,10 +77,13 @@ class TrigonometricPolynomial {
                    ": its ℓ1 norm Σ|f̂(k)| or its ∫f² = Σ|f̂(k)|² overflows a double");
   }
 
+  /// f(x), periodic: any finite x, reduced to [0, 1)^Dim first (x itself there), so
+  /// that the phases k·x stay exact.
   double operator()(const Point<Dim>& x) const {
+    const Point<Dim> y = detail::wrap_point<Dim>(x);
     CompensatedSum sum(mean_);
     for (const Term& t : terms_) {
-      const std::complex<double> e = std::conj(detail::fourier_phasor<Dim>(t.k, x));  // e^{+2πi k·x}
+      const std::complex<double> e = std::conj(detail::fourier_phasor<Dim>(t.k, y));  // e^{+2πi k·y}
       sum.add(2.0 * (t.coefficient.real() * e.real() - t.coefficient.imag() * e.imag()));
     }
     return sum.value();
