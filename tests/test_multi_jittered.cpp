@@ -145,6 +145,29 @@ TEST_CASE("multi-jittered coordinates lie exactly inside their strata even at th
       }
 }
 
+TEST_CASE("stratum_of is the exact floor on cell boundaries m/n, at centres and just below boundaries", "[multi_jittered]") {
+  // The one function every generator takes a coordinate's cell from (patterns/detail.hpp):
+  // ⌊x·n⌋ exactly, whether or not fl(x·n) rounds up to the next integer (x just below
+  // m/n, x = fl(m/n) < m/n) — the same answer with or without fused multiply-adds.
+  for (std::size_t n : {std::size_t{1}, std::size_t{3}, std::size_t{7}, std::size_t{10}, std::size_t{40}, std::size_t{49},
+                        std::size_t{1000}, std::size_t{999983}, (std::size_t{1} << 32) - 5, (std::size_t{1} << 40) - 1})
+    for (std::size_t m : {std::size_t{0}, std::size_t{1}, std::size_t{2}, n / 3, n / 2, n - 2, n - 1}) {
+      if (m >= n) continue;
+      const double cells = static_cast<double>(n);
+      const double node = static_cast<double>(m) / cells, centre = (static_cast<double>(m) + 0.5) / cells;
+      for (double x : {node, std::nextafter(node, 0.0), std::nextafter(node, 1.0), centre,
+                       std::nextafter(static_cast<double>(m + 1) / cells, 0.0)}) {
+        if (!(x >= 0.0 && x < 1.0)) continue;
+        INFO("n " << n << ", m " << m << ", x = " << x);
+        REQUIRE(detail::stratum_of(x, n) == exact_stratum(x, n));
+      }
+      // A point made for stratum m is found in stratum m.
+      REQUIRE(detail::stratum_of(detail::inside_stratum(m, 0.0, n), n) == m);
+      REQUIRE(detail::stratum_of(detail::inside_stratum(m, detail::kBelowOne, n), n) == m);
+    }
+  REQUIRE(detail::stratum_of(detail::kBelowOne, 3) == 2);
+}
+
 TEST_CASE("correlated multi-jittering shares one shuffle across all columns and all rows", "[multi_jittered]") {
   // CMJ: the sub-column of cell (i, j), ⌊x·N⌋ − i·n, depends on j alone, and the
   // sub-row ⌊y·N⌋ − j·m on i alone. MJ shuffles each column and row independently: for

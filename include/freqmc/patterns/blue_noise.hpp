@@ -33,7 +33,9 @@
 // ρ = (C/C_pack)^{1/Dim} → 0.730 (2-D), 0.741 (3-D) against the densest packing's
 // spacing r_pack = (2/(√3 N))^{1/2} (hexagonal) or (√2/N)^{1/3} (face-centred cubic).
 // Should the set have fewer than N points (rarely: about 2 standard deviations of
-// margin), r is shrunk by (count/T)^{1/Dim}·0.99 and the set drawn again. The excess
+// margin), r is shrunk by max(count/T, 1/4)^{1/Dim}·0.99 and the set drawn again from
+// a fresh stream, at most 64 times; a third set below T/4 refuses N (with k = 1 the
+// front dies out after some tens of points whatever r: N is out of reach). The excess
 // (about 0.6√N points) is removed uniformly at random and the N others are kept in the
 // order generated: dropping the last ones instead would leave a hole, since Bridson's
 // set grows as a front from its first point. Not progressive, for the same reason.
@@ -84,7 +86,9 @@ namespace blue_noise_detail {
 
 using freqmc::detail::check_allocation;
 using freqmc::detail::fail;
+using freqmc::detail::inside_stratum;
 using freqmc::detail::kBelowOne;
+using freqmc::detail::stratum_of;
 
 template <int Dim>
 using Coordinates = std::array<double, Dim>;
@@ -240,6 +244,25 @@ class PairedDraws {
   std::uint64_t next_ = 0, second_ = 0, cached_ = ~std::uint64_t{0};
 };
 
+/// The most cells of Bridson's background grid (cell and point indices are 32-bit).
+inline constexpr std::size_t kMaxBridsonCells = std::numeric_limits<std::uint32_t>::max();
+
+/// Cells per axis n = ⌈√Dim / r⌉ of Bridson's background grid for radius r > 0 (side
+/// 1/n ≤ r/√Dim, so a cell's diagonal is ≤ r), or 0 when its n^Dim cells would exceed
+/// kMaxBridsonCells.
+template <int Dim>
+std::int64_t bridson_grid(double r) noexcept {
+  const double per_axis = std::ceil(std::sqrt(static_cast<double>(Dim)) / r);
+  if (!(per_axis <= 0x1.0p32)) return 0;  // also for r so small that √Dim / r is infinite
+  const auto n = static_cast<std::size_t>(per_axis);
+  std::size_t cells = 1;
+  for (int j = 0; j < Dim; ++j) {
+    if (cells > kMaxBridsonCells / n) return 0;
+    cells *= n;
+  }
+  return static_cast<std::int64_t>(n);
+}
+
 /// Maximal (up to Bridson's k) Poisson-disk set of radius r ∈ (0, 1/2], in the order
 /// generated, from the draws of `stream`.
 template <int Dim>
@@ -248,19 +271,14 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
   using Point = Coordinates<Dim>;
   using Cell = std::array<std::int64_t, Dim>;
 
-  // Cells per axis n = ⌈√Dim / r⌉: side 1/n ≤ r/√Dim, so a cell's diagonal is ≤ r.
-  const double per_axis = std::ceil(std::sqrt(static_cast<double>(Dim)) / r);
-  if (!(per_axis <= 0x1.0p31)) fail("Poisson-disk radius ", r, " is too small: the background grid would overflow");
-  const auto n = static_cast<std::int64_t>(per_axis);
+  const std::int64_t n = bridson_grid<Dim>(r);
+  if (n == 0)
+    fail("Poisson-disk radius ", r, " is too small: its background grid of ⌈√", Dim, "/r⌉^", Dim,
+         " cells would exceed 2^32 − 1 cells");
   std::size_t cells = 1;
-  for (int j = 0; j < Dim; ++j) {
-    if (cells > std::numeric_limits<std::size_t>::max() / static_cast<std::size_t>(n))
-      fail("Poisson-disk radius ", r, " is too small: the background grid would overflow");
-    cells *= static_cast<std::size_t>(n);
-  }
-  if (cells > std::numeric_limits<std::uint32_t>::max())
-    fail("Poisson-disk radius ", r, " needs ", cells, " grid cells, more than 2^32 − 1");
-  check_allocation(cells, sizeof(Point), "the Poisson-disk background grid");
+  for (int j = 0; j < Dim; ++j) cells *= static_cast<std::size_t>(n);
+  // The grid, and at most one point (with its active-list entry) per cell.
+  check_allocation(cells, 2 * sizeof(Point) + sizeof(std::uint32_t), "the Poisson-disk background grid and points");
 
   // Candidates lie within 2r of their parent and can conflict only with points within
   // r of themselves: all such points lie within 3r of the parent, in cells at most
@@ -314,9 +332,9 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
   std::array<std::vector<std::int64_t>, Dim> wrapped;
   for (auto& axis : wrapped) axis.resize(static_cast<std::size_t>(2 * reach + 1));
 
-  const auto cell_of = [&](const Point& x) {
+  const auto cell_of = [&](const Point& x) {  // the exact ⌊x_j·n⌋ (patterns/detail.hpp)
     Cell c;
-    for (int j = 0; j < Dim; ++j) c[j] = std::min(static_cast<std::int64_t>(x[j] * static_cast<double>(n)), n - 1);
+    for (int j = 0; j < Dim; ++j) c[j] = static_cast<std::int64_t>(stratum_of(x[j], static_cast<std::size_t>(n)));
     return c;
   };
   const auto flat = [&](const Cell& c) {
@@ -594,9 +612,7 @@ class BestCandidateBuilder {
   }
 
   // --- the bucket grid -----------------------------------------------------------
-  std::int64_t bucket_axis(double v) const noexcept {
-    return static_cast<std::int64_t>(std::min(static_cast<std::size_t>(v * static_cast<double>(gb_)), gb_ - 1));
-  }
+  std::int64_t bucket_axis(double v) const noexcept { return static_cast<std::int64_t>(stratum_of(v, gb_)); }
   std::size_t bucket(std::int64_t x, std::int64_t y) const noexcept {
     const auto mask = static_cast<std::int64_t>(gb_ - 1);
     return static_cast<std::size_t>((y & mask) * static_cast<std::int64_t>(gb_) + (x & mask));
@@ -790,7 +806,6 @@ class BestCandidateBuilder {
     std::uint64_t left = m_ * static_cast<std::uint64_t>(i), cells_left = static_cast<std::uint64_t>(g_) * g_;
     double best2 = -1.0, best = -1.0;
     Point winner{0.0, 0.0};
-    const auto gd = static_cast<double>(g_);
     for (std::size_t b = kBins - 1; left > 0 && highest_bin(b); --b) {
       if (bin_ceiling(b) <= best) break;  // no bound below can beat the best
       // Tighten the bin's loose cells first: they may move to lower bins.
@@ -812,9 +827,8 @@ class BestCandidateBuilder {
           // Uniform in the cell: 32 bits per axis from one 64-bit draw.
           const std::uint64_t bits = random_.bits();
           const Point q = {
-              freqmc::detail::stratum_point(static_cast<double>(c % g_), static_cast<double>(bits >> 32) * 0x1.0p-32, gd),
-              freqmc::detail::stratum_point(static_cast<double>(c / g_),
-                                            static_cast<double>(bits & 0xFFFFFFFFu) * 0x1.0p-32, gd)};
+              inside_stratum(c % g_, static_cast<double>(bits >> 32) * 0x1.0p-32, g_),
+              inside_stratum(c / g_, static_cast<double>(bits & 0xFFFFFFFFu) * 0x1.0p-32, g_)};
           std::uint32_t who = nearest_[c];
           double d2 = torus_distance2<2>(q, points_[who]);
           if (d2 <= best2) continue;
@@ -845,8 +859,8 @@ class BestCandidateBuilder {
     const double half = 0.5 / gd;
     const auto window = static_cast<std::int64_t>(std::ceil(highest * gd)) + 1;
     const auto mask = static_cast<std::int64_t>(g_ - 1);
-    const auto wx = static_cast<std::int64_t>(std::min(static_cast<std::size_t>(winner[0] * gd), g_ - 1));
-    const auto wy = static_cast<std::int64_t>(std::min(static_cast<std::size_t>(winner[1] * gd), g_ - 1));
+    const auto wx = static_cast<std::int64_t>(stratum_of(winner[0], g_));
+    const auto wy = static_cast<std::int64_t>(stratum_of(winner[1], g_));
     const auto touch = [&](std::size_t c) {
       const Point o = centre(c);
       const double ax = torus_gap(o[0], winner[0]), ay = torus_gap(o[1], winner[1]);
@@ -912,7 +926,9 @@ struct PoissonDiskSample {
 /// comment); `PoissonDisk<2>::with_radius(r, seed)` fixes it, and then `maximal()` is
 /// Bridson's whole set while `(N, realization)` thins it to N points (and refuses an N
 /// above its size). `sample()` also reports the radius used. Realization q of seed s
-/// draws from stream (s, q, 0) (Bridson) and (s, q, 1) (thinning to N).
+/// draws from stream (s, q, 0) (Bridson) and (s, q, 1) (thinning to N); should the
+/// target-N rule draw again, attempt a ≥ 1 draws from stream (s, q, 1 + a) (the same
+/// draws at a smaller radius would repeat the same geometry, scaled).
 template <int Dim>
 struct PoissonDisk {
   static_assert(Dim == 2 || Dim == 3, "freqmc: Poisson-disk sampling is implemented in 2 and 3 dimensions");
@@ -920,8 +936,16 @@ struct PoissonDisk {
   std::uint64_t seed = 0;
   /// The exclusion radius r ∈ (0, 1/2]; 0 chooses it from N.
   double radius = 0.0;
-  /// Bridson's k: candidates tried around an active point before it retires.
+  /// Bridson's k: candidates tried around an active point before it retires, 1 to
+  /// max_candidates.
   unsigned candidates = 30;
+
+  /// The largest k: a point is then missed with probability below (1 − 0.149)^1024 <
+  /// 10^-71 (header comment), and each active point costs up to k candidates.
+  static constexpr unsigned max_candidates = 1024;
+  /// The largest N of the target-N rule: its background grid (about 3.3·N cells in
+  /// 2-D, 9·N in 3-D) then keeps below 2^32 cells.
+  static constexpr std::size_t max_size = std::size_t{1} << 28;
 
   /// The relative radius ρ = r / r_pack(N) of the target-N rule at large N, where
   /// r_pack(N) is the densest packing's spacing, (2/(√3 N))^{1/2} or (√2/N)^{1/3}.
@@ -962,8 +986,10 @@ struct PoissonDisk {
   /// Exactly N points, with the radius used.
   PoissonDiskSample<Dim> sample(std::size_t N, std::uint64_t realization = 0) const {
     freqmc::detail::check_size(N);
-    freqmc::detail::check_allocation(N, 2 * Dim * sizeof(double), "a Poisson-disk pattern");
     check_candidates();
+    if (radius == 0.0 && N > max_size)
+      freqmc::detail::fail("Poisson-disk sampling chooses its radius for N ≤ 2^28 points; N = ", N);
+    freqmc::detail::check_allocation(N, 2 * Dim * sizeof(double), "a Poisson-disk pattern");
     double r = radius;
     std::vector<blue_noise_detail::Coordinates<Dim>> points;
     if (r != 0.0) {
@@ -975,12 +1001,28 @@ struct PoissonDisk {
     } else {
       r = radius_for(N);
       const double target = target_count(N);
+      int short_sets = 0;  // attempts that gave fewer than a quarter of the target
       for (int attempt = 0;; ++attempt) {
-        points = blue_noise_detail::bridson<Dim>(r, candidates, stream(realization, 0));
+        if (blue_noise_detail::bridson_grid<Dim>(r) == 0)
+          freqmc::detail::fail("Poisson-disk sampling could not reach N = ", N, " points with k = ", candidates,
+                               " candidates: the radius it needs, ", r, ", has a background grid above 2^32 − 1 cells");
+        points = blue_noise_detail::bridson<Dim>(
+            r, candidates, stream(realization, attempt == 0 ? 0 : 1 + static_cast<std::uint32_t>(attempt)));
         if (points.size() >= N) break;
-        if (attempt == 64) freqmc::detail::fail("Poisson-disk sampling could not reach N = ", N, " points");
-        // The count scales as r^−Dim: aim again at the target, 1 % lower still.
-        r *= 0.99 * blue_noise_detail::root<Dim>(static_cast<double>(points.size()) / target);
+        // With few candidates Bridson's front dies out after a number of points that
+        // does not grow as r shrinks (about 40 in 2-D at k = 1): N cannot be reached.
+        if (static_cast<double>(points.size()) < 0.25 * target && ++short_sets > 2)
+          freqmc::detail::fail("Poisson-disk sampling cannot reach N = ", N, " points with k = ", candidates,
+                               " candidates: its sets stop growing (", points.size(), " points at radius ", r,
+                               "); use more candidates");
+        if (attempt == 64)
+          freqmc::detail::fail("Poisson-disk sampling could not reach N = ", N, " points in 64 attempts (k = ", candidates,
+                               " candidates)");
+        // The count scales as r^−Dim: aim again at the target, 1 % lower still, but
+        // let the count grow at most 4-fold per attempt (a short set says little about
+        // the radius, and a jump would blow up the grid).
+        const double ratio = std::max(static_cast<double>(points.size()) / target, 0.25);
+        r *= 0.99 * blue_noise_detail::root<Dim>(ratio);
       }
     }
     const std::size_t maximal = points.size();
@@ -1023,7 +1065,9 @@ struct PoissonDisk {
     if (!(r <= 0.5)) freqmc::detail::fail("Poisson-disk radius ", r, " is too large: it must be at most 1/2 on the unit torus");
   }
   void check_candidates() const {
-    if (candidates == 0) freqmc::detail::fail("Poisson-disk sampling needs at least one candidate per active point (k = 0)");
+    if (candidates == 0 || candidates > max_candidates)
+      freqmc::detail::fail("Poisson-disk sampling tries k = 1 to ", max_candidates,
+                           " candidates per active point; candidates = ", candidates);
   }
   RandomStream stream(std::uint64_t realization, std::uint32_t which) const {
     return RandomStream(seed, realization, which, StreamDomain::pattern);
@@ -1049,10 +1093,15 @@ struct BestCandidate {
 
   /// The largest N: the cell indices are 32-bit.
   static constexpr std::size_t max_size = std::size_t{1} << 28;
+  /// The largest m: point i draws up to m·i candidates (those that can win), so the cost
+  /// grows with m; Mitchell's rule needs a few.
+  static constexpr unsigned max_candidates_per_point = 1024;
 
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     freqmc::detail::check_size(N);
-    if (candidates_per_point == 0) freqmc::detail::fail("best-candidate sampling needs m ≥ 1 candidate per point");
+    if (candidates_per_point == 0 || candidates_per_point > max_candidates_per_point)
+      freqmc::detail::fail("best-candidate sampling draws m = 1 to ", max_candidates_per_point,
+                           " candidates per point placed; candidates_per_point = ", candidates_per_point);
     if (N > max_size) freqmc::detail::fail("best-candidate sampling supports N ≤ 2^28 points; N = ", N);
     // At most 64 cells of 29 bytes per point (16 per point, up to 4 times more right
     // after the grid grows), and the point itself.

@@ -1,5 +1,13 @@
 // SPDX-License-Identifier: MIT
 // freqmc/patterns/detail.hpp — small helpers shared by the pattern generators.
+//
+// Integers from floating point. GCC fuses a·b + c into one FMA wherever FMA
+// instructions are enabled (-march=native: -ffp-contract=fast), per use, so an index
+// computed from a product in two places may differ by one. The pattern generators and
+// samplers take every stratum or cell of a coordinate from inside_stratum() and
+// stratum_of(), which decide by the sign of x·n − c computed exactly (std::fma, one
+// rounding): the same integer with or without contraction, and the exact ⌊x·n⌋ rather
+// than ⌊fl(x·n)⌋. Counts (exact roots) are computed in integers.
 #pragma once
 
 #include <cmath>
@@ -7,6 +15,9 @@
 #include <cstdint>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/core/frequency.hpp"
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/core/random.hpp"
 
 namespace freqmc {
 namespace detail {
@@ -43,22 +54,77 @@ inline int leading_zeros64(std::uint64_t w) noexcept {
 /// The largest double below 1.
 inline constexpr double kBelowOne = 1.0 - 0x1.0p-53;
 
-/// (cell + u)/cells, kept inside [0, 1): rounding may otherwise give exactly 1.
-inline double stratum_point(double cell, double u, double cells) noexcept {
-  const double x = (cell + u) / cells;
-  return x < 1.0 ? x : kBelowOne;
+/// The largest number of cells a stratum function handles: up to 2^52 cells, every
+/// stratum [c/n, (c+1)/n) ⊂ [0, 1) holds at least two doubles.
+inline constexpr std::size_t kMaxStrata = std::size_t{1} << 52;
+
+/// The exact ⌊x·n⌋ for x ∈ [0, 1) and 1 ≤ n ≤ kMaxStrata, clamped to [0, n): fl(x·n)
+/// is monotone and integers up to 2^53 are doubles, so ⌊fl(x·n)⌋ is ⌊x·n⌋ or one
+/// more, and the sign of the exact x·n − c (fma) settles which.
+inline std::size_t stratum_of(double x, std::size_t n) noexcept {
+  const double cells = static_cast<double>(n);
+  auto c = static_cast<std::size_t>(x * cells);
+  if (c >= n) c = n - 1;
+  if (c > 0 && std::fma(x, cells, -static_cast<double>(c)) < 0.0) --c;
+  return c;
 }
 
-/// n with n^dim = count, or an error naming `what`.
+/// (cell + u)/cells for u ∈ [0, 1), rounded so that cell ≤ x·cells < cell + 1 holds
+/// exactly (so stratum_of(x, cells) = cell, and x < 1): plain rounding may leave the
+/// stratum (1/3 rounds below 1/3; cell + u may round up to cell + 1). cells ≤ kMaxStrata.
+inline double inside_stratum(std::size_t cell, double u, std::size_t cells) noexcept {
+  const double c = static_cast<double>(cell), n = static_cast<double>(cells);
+  double x = (c + u) / n;
+  while (std::fma(x, n, -(c + 1.0)) >= 0.0) x = std::nextafter(x, 0.0);
+  while (std::fma(x, n, -c) < 0.0) x = std::nextafter(x, 1.0);
+  return x;
+}
+
+/// n with n^dim = count (dim ≥ 1), or an error naming `what`; in integers, by
+/// bisection on n with products that cannot overflow.
 inline std::size_t exact_root(std::size_t count, int dim, const char* what) {
   if (count == 0) fail(what, " needs N > 0");
-  auto n = static_cast<std::size_t>(std::llround(std::pow(static_cast<double>(count), 1.0 / dim)));
-  for (std::size_t candidate : {n > 0 ? n - 1 : 0, n, n + 1}) {
+  if (dim < 1) fail(what, ": the dimension must be positive; got ", dim);
+  // Compares n^dim with count: −1, 0 or 1.
+  const auto compare = [&](std::size_t n) {
     std::size_t power = 1;
-    for (int j = 0; j < dim && power <= count; ++j) power *= candidate;
-    if (candidate > 0 && power == count) return candidate;
+    for (int j = 0; j < dim; ++j) {
+      if (power > count / n) return 1;  // power·n > count
+      power *= n;
+    }
+    return power < count ? -1 : power == count ? 0 : 1;
+  };
+  std::size_t low = 1, high = count;  // low^dim ≤ count < (high + 1)^dim
+  while (low < high) {
+    const std::size_t mid = low + (high - low + 1) / 2;
+    if (compare(mid) <= 0)
+      low = mid;
+    else
+      high = mid - 1;
   }
-  fail(what, " in ", dim, " dimensions needs N = n^", dim, " points; N = ", count, " is not");
+  if (compare(low) != 0) fail(what, " in ", dim, " dimensions needs N = n^", dim, " points; N = ", count, " is not");
+  return low;
+}
+
+/// Refuses a pattern of N points before anything is allocated: N = 0, or N points of
+/// Dim coordinates and a weight (and `extra_bytes` more per point, for the generator's
+/// own arrays) beyond the address space or this machine's memory.
+inline void check_pattern_size(std::size_t N, int dim, std::size_t extra_bytes, const char* what) {
+  if (N == 0) fail(what, " needs N > 0 points (N = 0)");
+  check_allocation(N, (static_cast<std::size_t>(dim) + 1) * sizeof(double) + extra_bytes, what);
+}
+
+/// Refuses N values of one random stream (N ≤ 2^40 = RandomStream::max_index + 1).
+inline void check_stream_count(std::size_t N, const char* what) {
+  if (static_cast<std::uint64_t>(N) > RandomStream::max_index + 1)
+    fail(what, " draws one value of a random stream per point, at most 2^40 of them; N = ", N);
+}
+
+/// Refuses an enumerator outside an enumeration's `count` values (a cast from an integer).
+template <class Enum>
+void check_enum(Enum value, int count, const char* what) {
+  const auto v = static_cast<long long>(value);
+  if (v < 0 || v >= count) fail(what, " = ", v, " is not one of its ", count, " values");
 }
 
 }  // namespace detail

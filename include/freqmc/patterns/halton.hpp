@@ -82,6 +82,7 @@
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/random.hpp"
+#include "freqmc/patterns/detail.hpp"
 #include "freqmc/patterns/scramble.hpp"
 
 namespace freqmc {
@@ -358,10 +359,11 @@ struct Halton {
   unsigned first_dimension = 0;
 
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
-    detail::check_size(N);
+    detail::check_enum(randomization, 3, "the Halton randomization");
     if (first_dimension > detail::kHaltonDimensions - static_cast<unsigned>(Dim))
       detail::fail("the Halton sequence has ", detail::kHaltonDimensions, " dimensions; dimensions ", first_dimension,
                    " … ", std::uint64_t{first_dimension} + Dim - 1, " were asked for");
+    detail::check_pattern_size(N, Dim, 0, "a Halton pattern");
     PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
     for (int j = 0; j < Dim; ++j) {
       const auto d = static_cast<std::uint32_t>(first_dimension + static_cast<unsigned>(j));

@@ -16,6 +16,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 #include <utility>
 #include <vector>
 
@@ -25,6 +27,18 @@
 #include "freqmc/patterns/poisson.hpp"
 
 namespace freqmc {
+namespace detail {
+
+/// Whether D has `double pdf(double) const` and `double quantile(double) const`.
+template <class D, class = void>
+struct is_density : std::false_type {};
+template <class D>
+struct is_density<D, std::void_t<decltype(std::declval<const D&>().pdf(0.0)), decltype(std::declval<const D&>().quantile(0.0))>>
+    : std::bool_constant<std::is_convertible_v<decltype(std::declval<const D&>().pdf(0.0)), double> &&
+                         std::is_convertible_v<decltype(std::declval<const D&>().quantile(0.0)), double>> {};
+
+}  // namespace detail
+
 namespace patterns {
 
 /// p(x) = 1 + a(2x − 1) on [0, 1), |a| < 1: a ramp whose mean is 1.
@@ -33,11 +47,12 @@ class LinearDensity {
   explicit LinearDensity(double a) : a_(a) {
     if (!(std::abs(a) < 1.0)) detail::fail("the linear density's slope a = ", a, " must satisfy |a| < 1");
   }
-  double pdf(double x) const noexcept { return 1.0 + a_ * (2.0 * x - 1.0); }
+  /// With explicit fma (2x − 1 is exact): the same bits with or without contraction.
+  double pdf(double x) const noexcept { return std::fma(a_, 2.0 * x - 1.0, 1.0); }
   /// Root of F(x) = (1 − a)x + a x² = u in the form that does not cancel.
   double quantile(double u) const noexcept {
     const double b = 1.0 - a_;
-    const double x = 2.0 * u / (b + std::sqrt(b * b + 4.0 * a_ * u));
+    const double x = 2.0 * u / (b + std::sqrt(std::fma(b, b, 4.0 * a_ * u)));
     return std::min(x, detail::kBelowOne);
   }
   double slope() const noexcept { return a_; }
@@ -47,23 +62,33 @@ class LinearDensity {
 };
 
 /// A density constant on each of m equal bins, proportional to the given values
-/// (non-negative, not all zero). Its quantile is exact: bin by cumulative sum, then
-/// linear inside the bin. Bins of value zero are never sampled. Bin b is the set of
-/// doubles [fl(b/m), fl((b+1)/m)) for both pdf and quantile, so that a sampled point
-/// always gets its own bin's density even where fl(b/m)·m ≠ b.
+/// (finite, non-negative, not all zero; any scale: they are scaled by the power of two
+/// that brings the largest into [1/2, 1) first, exactly, so values near DBL_MAX do not
+/// overflow the total). Its quantile is exact: bin
+/// by cumulative sum, then linear inside the bin. Bins of value zero are never
+/// sampled. Bin b is the set of doubles [fl(b/m), fl((b+1)/m)) for both pdf and
+/// quantile, so that a sampled point always gets its own bin's density even where
+/// fl(b/m)·m ≠ b.
 class PiecewiseConstantDensity {
  public:
   explicit PiecewiseConstantDensity(std::vector<double> values) : values_(std::move(values)) {
     if (values_.empty()) detail::fail("a piecewise-constant density needs at least one bin");
-    cumulative_.assign(values_.size() + 1, 0.0);
-    CompensatedSum total;
+    double largest = 0.0;
     for (std::size_t b = 0; b < values_.size(); ++b) {
       if (!(values_[b] >= 0.0 && std::isfinite(values_[b])))
         detail::fail("density bin ", b, " has value ", values_[b], ": values must be finite and non-negative");
+      largest = std::max(largest, values_[b]);
+    }
+    if (!(largest > 0.0)) detail::fail("a piecewise-constant density needs a positive total; every bin is 0");
+    int exponent = 0;
+    std::frexp(largest, &exponent);
+    cumulative_.assign(values_.size() + 1, 0.0);
+    CompensatedSum total;  // of values below 1: at most m, finite
+    for (std::size_t b = 0; b < values_.size(); ++b) {
+      values_[b] = std::ldexp(values_[b], -exponent);
       total.add(values_[b]);
       cumulative_[b + 1] = total.value();
     }
-    if (!(total.value() > 0.0)) detail::fail("a piecewise-constant density needs a positive total");
     scale_ = static_cast<double>(values_.size()) / total.value();
   }
   double pdf(double x) const noexcept { return values_[bin(x)] * scale_; }
@@ -71,7 +96,9 @@ class PiecewiseConstantDensity {
   /// The bin b with fl(b/m) ≤ x < fl((b+1)/m).
   std::size_t bin(double x) const noexcept {
     const double m = static_cast<double>(values_.size());
-    auto b = std::min(values_.size() - 1, static_cast<std::size_t>(std::max(0.0, x) * m));
+    // A first guess from fl(x·m) (clamped; NaN and negative x give 0), then the edges decide.
+    const double guess = std::max(0.0, x) * m;
+    auto b = guess < m ? static_cast<std::size_t>(guess) : values_.size() - 1;
     while (b > 0 && x < edge(b)) --b;
     while (b + 1 < values_.size() && x >= edge(b + 1)) ++b;
     return b;
@@ -106,33 +133,51 @@ enum class ImportanceWeights {
 };
 
 /// Importance sampling of `density` through the points of `base` (a 1-D generator;
-/// only its points are used, as the u_i, not its weights).
+/// only its points are used, as the u_i, not its weights). Refused at a sampled point:
+/// a quantile outside [0, 1), a pdf that is not positive and finite, or one whose
+/// inverse (the weight) overflows. Self-normalized weights are computed relative to
+/// the largest p(x_i)⁻¹ (scaled by a power of two, exactly), so that their sum cannot
+/// overflow.
 template <class Density, class Base = Poisson<1>>
 struct Importance {
   static constexpr int dimension = 1;
   static_assert(Base::dimension == 1, "freqmc: importance sampling draws from a 1-D base pattern");
+  static_assert(detail::is_density<Density>::value,
+                "freqmc: a Density needs double pdf(double x) const and double quantile(double u) const");
 
   Density density;
   ImportanceWeights form = ImportanceWeights::unnormalized;
   Base base{};
 
   SamplingPattern<1> operator()(std::size_t N, std::uint64_t realization = 0) const {
+    detail::check_enum(form, 2, "the importance weights' form");
     const SamplingPattern<1> u = base(N, realization);
     const std::size_t n = u.size();
     PointMatrix<1> points(1, static_cast<Eigen::Index>(n));
     Eigen::VectorXd weights(static_cast<Eigen::Index>(n));
-    CompensatedSum inverse_total;
+    double largest = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double x = density.quantile(u.coordinate(0, i));
-      const double p = density.pdf(x);
-      if (!(p > 0.0)) detail::fail("the density is ", p, " at the sampled point x = ", x, ": pdf must be positive where it samples");
+      const double ui = u.coordinate(0, i), x = density.quantile(ui);
+      if (!(x >= 0.0 && x < 1.0))
+        detail::fail("the density's quantile(", ui, ") is ", x, ": it must map [0, 1) into [0, 1)");
+      const double p = density.pdf(x), inverse = 1.0 / p;
+      if (!(p > 0.0 && std::isfinite(p) && std::isfinite(inverse)))
+        detail::fail("the density is ", p, " at the sampled point x = ", x,
+                     ": pdf must be positive and finite where it samples, with a finite inverse (the weight)");
       points(0, static_cast<Eigen::Index>(i)) = x;
-      weights[static_cast<Eigen::Index>(i)] = 1.0 / p;
-      inverse_total.add(1.0 / p);
+      weights[static_cast<Eigen::Index>(i)] = inverse;
+      largest = std::max(largest, inverse);
     }
-    const double divisor =
-        form == ImportanceWeights::unnormalized ? static_cast<double>(n) : inverse_total.value();
-    weights /= divisor;
+    if (form == ImportanceWeights::unnormalized) {
+      weights /= static_cast<double>(n);
+    } else {
+      int exponent = 0;
+      std::frexp(largest, &exponent);
+      for (Eigen::Index i = 0; i < weights.size(); ++i) weights[i] = std::ldexp(weights[i], -exponent);  // < 1
+      CompensatedSum total;
+      for (Eigen::Index i = 0; i < weights.size(); ++i) total.add(weights[i]);
+      weights /= total.value();
+    }
     return SamplingPattern<1>(std::move(points), std::move(weights));
   }
 };

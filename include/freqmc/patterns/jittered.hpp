@@ -24,14 +24,15 @@ struct Jittered {
 
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     const std::size_t n = detail::exact_root(N, Dim, "jittered sampling");
+    detail::check_stream_count(N, "jittered sampling");
+    detail::check_pattern_size(N, Dim, 0, "jittered sampling");
     PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
     for (int j = 0; j < Dim; ++j) {
       const RandomStream stream(seed, realization, static_cast<std::uint32_t>(j));
       std::size_t period = 1;
       for (int a = 0; a < j; ++a) period *= n;
       for (std::size_t i = 0; i < N; ++i)
-        points(j, static_cast<Eigen::Index>(i)) = detail::stratum_point(
-            static_cast<double>((i / period) % n), stream.uniform(i), static_cast<double>(n));
+        points(j, static_cast<Eigen::Index>(i)) = detail::inside_stratum((i / period) % n, stream.uniform(i), n);
     }
     return SamplingPattern<Dim>(std::move(points));
   }

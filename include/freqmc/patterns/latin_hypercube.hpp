@@ -25,7 +25,8 @@ struct LatinHypercube {
   std::uint64_t seed = 0;
 
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
-    detail::check_size(N);
+    detail::check_stream_count(N, "Latin hypercube sampling");
+    detail::check_pattern_size(N, Dim, sizeof(std::size_t), "Latin hypercube sampling");
     PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
     std::vector<std::size_t> stratum(N);
     for (int j = 0; j < Dim; ++j) {
@@ -34,8 +35,7 @@ struct LatinHypercube {
       for (std::size_t i = N; i > 1; --i) std::swap(stratum[i - 1], stratum[shuffle.below(i)]);
       const RandomStream jitter(seed, realization, static_cast<std::uint32_t>(j));
       for (std::size_t i = 0; i < N; ++i)
-        points(j, static_cast<Eigen::Index>(i)) = detail::stratum_point(
-            static_cast<double>(stratum[i]), jitter.uniform(i), static_cast<double>(N));
+        points(j, static_cast<Eigen::Index>(i)) = detail::inside_stratum(stratum[i], jitter.uniform(i), N);
     }
     return SamplingPattern<Dim>(std::move(points));
   }

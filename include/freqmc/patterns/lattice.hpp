@@ -64,6 +64,7 @@
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/random.hpp"
+#include "freqmc/patterns/detail.hpp"
 #include "freqmc/patterns/lattice_vectors.hpp"
 #include "freqmc/patterns/scramble.hpp"
 
@@ -151,6 +152,7 @@ inline void check_lattice_size(std::size_t N, const char* what) {
 template <int Dim>
 SamplingPattern<Dim> rank1_lattice_points(std::size_t N, const std::array<std::uint64_t, Dim>& g,
                                           const double* shift) {
+  check_pattern_size(N, Dim, 0, "a rank-1 lattice");
   PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
   const auto n = static_cast<std::uint64_t>(N);
   for (int j = 0; j < Dim; ++j) {
@@ -198,13 +200,15 @@ inline std::uint64_t korobov_multiplier(std::size_t N, int dimension) {
     detail::fail("the Korobov search for N = ", N, " in ", dimension, " dimensions costs N²·Dim/2 = ",
                  static_cast<double>(n) * static_cast<double>(n / 2) * dimension,
                  " operations, more than 2^32: pass a multiplier");
-  // t[r] = 1 + 2π² B_2(r/N), B_2(x) = x² − x + 1/6.
+  // t[r] = 1 + 2π² B_2(r/N), B_2(x) = x² − x + 1/6, with explicit fma: the choice of a
+  // (an integer from floating point) is then the same with or without contraction.
   constexpr double kTwoPiSquared = 19.739208802178717;  // 2π²
   std::vector<double> t(N);
   for (std::uint64_t r = 0; r < n; ++r) {
     const double x = static_cast<double>(r) / static_cast<double>(n);
-    t[r] = 1.0 + kTwoPiSquared * (x * x - x + 1.0 / 6.0);
+    t[r] = std::fma(kTwoPiSquared, std::fma(x, x, -x) + 1.0 / 6.0, 1.0);
   }
+  detail::check_allocation(static_cast<std::size_t>(dimension), 2 * sizeof(std::uint64_t), "the Korobov search's vectors");
   std::vector<std::uint64_t> g(static_cast<std::size_t>(dimension)), r(static_cast<std::size_t>(dimension));
   std::uint64_t best = 1;
   double best_value = HUGE_VAL;
@@ -245,7 +249,7 @@ struct FibonacciLattice {
     if (f.at_least != N)
       detail::fail("a Fibonacci lattice needs N to be a Fibonacci number (1, 2, 3, 5, 8, 13, …); N = ", N,
                    " is not (the nearest are ", f.previous, " and ", f.at_least, ")");
-    const std::array<double, 2> shift = detail::lattice_shift<2>(seed, realization);
+    const std::array<double, 2> shift = random_shift ? detail::lattice_shift<2>(seed, realization) : std::array<double, 2>{};
     return detail::rank1_lattice_points<2>(N, {1, f.previous}, random_shift ? shift.data() : nullptr);
   }
 };
@@ -273,7 +277,7 @@ struct Korobov {
     }
     std::array<std::uint64_t, Dim> g{};
     for (int j = 0; j < Dim; ++j) g[static_cast<std::size_t>(j)] = detail::korobov_component(a, static_cast<std::uint32_t>(j), n);
-    const std::array<double, Dim> shift = detail::lattice_shift<Dim>(seed, realization);
+    const std::array<double, Dim> shift = random_shift ? detail::lattice_shift<Dim>(seed, realization) : std::array<double, Dim>{};
     return detail::rank1_lattice_points<Dim>(N, g, random_shift ? shift.data() : nullptr);
   }
 };
@@ -290,7 +294,7 @@ struct RankOneLattice {
 
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_lattice_size(N, "a rank-1 lattice");
-    const std::array<double, Dim> shift = detail::lattice_shift<Dim>(seed, realization);
+    const std::array<double, Dim> shift = random_shift ? detail::lattice_shift<Dim>(seed, realization) : std::array<double, Dim>{};
     return detail::rank1_lattice_points<Dim>(N, generating_vector, random_shift ? shift.data() : nullptr);
   }
 };
@@ -311,10 +315,10 @@ struct LatticeSequence {
   unsigned first_dimension = 0;
 
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
-    detail::check_size(N);
     if (first_dimension > detail::kLatticeSequenceDimensions - static_cast<unsigned>(Dim))
       detail::fail("the lattice sequence has ", detail::kLatticeSequenceDimensions, " dimensions; dimensions ",
                    first_dimension, " … ", std::uint64_t{first_dimension} + Dim - 1, " were asked for");
+    detail::check_pattern_size(N, Dim, 0, "a lattice sequence");
     PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
     for (int j = 0; j < Dim; ++j) {
       const auto d = static_cast<std::uint32_t>(first_dimension + static_cast<unsigned>(j));

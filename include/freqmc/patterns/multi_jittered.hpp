@@ -55,9 +55,13 @@ struct MultiJitteredShape {
 
 namespace detail {
 
+/// The largest multi-jittered pattern: 2^32 points (as PMJ and Sobol').
+inline constexpr std::size_t kMaxMultiJitteredPoints = std::size_t{1} << 32;
+
 /// The shape for N points and `columns` (0: the largest divisor m of N with m² ≤ N).
 inline patterns::MultiJitteredShape multi_jittered_shape(std::size_t N, std::size_t columns, const char* what) {
   if (N == 0) fail(what, " needs N > 0");
+  if (N > kMaxMultiJitteredPoints) fail(what, " is limited to 2^32 points; N = ", N);
   std::size_t m = columns;
   if (m == 0) {
     m = static_cast<std::size_t>(std::sqrt(static_cast<double>(N)));
@@ -68,16 +72,6 @@ inline patterns::MultiJitteredShape multi_jittered_shape(std::size_t N, std::siz
     fail(what, ": columns m = ", m, " must divide N = ", N, " (N = m·n)");
   }
   return {m, N / m};
-}
-
-/// (cell + u)/cells, rounded so that cell ≤ x·cells < cell + 1 holds exactly. The tests
-/// run through fma, whose one rounding keeps the sign of x·cells − cell.
-inline double inside_stratum(std::size_t cell, double u, std::size_t cells) {
-  const double c = static_cast<double>(cell), n = static_cast<double>(cells);
-  double x = (c + u) / n;
-  while (std::fma(x, n, -(c + 1.0)) >= 0.0) x = std::nextafter(x, 0.0);
-  while (std::fma(x, n, -c) < 0.0) x = std::nextafter(x, 1.0);
-  return x;
 }
 
 /// A Fisher–Yates permutation of 0 … size−1 into `out`.
@@ -96,7 +90,7 @@ inline SamplingPattern<2> multi_jittered(std::uint64_t seed, std::uint64_t reali
   const patterns::MultiJitteredShape shape = multi_jittered_shape(N, columns, what);
   const std::size_t m = shape.columns, n = shape.rows;
   // Per point: two coordinates and a weight, and at most two permutation entries.
-  check_allocation(N, 3 * sizeof(double) + 2 * sizeof(std::size_t), "a multi-jittered pattern");
+  check_pattern_size(N, 2, 2 * sizeof(std::size_t), what);
   const RandomStream u(seed, realization, 0), v(seed, realization, 1);
   RandomSequence sigma_random(RandomStream(seed, realization, 2)), tau_random(RandomStream(seed, realization, 3));
   // sigma[i·n + j] = σ_i(j), tau[j·m + i] = τ_j(i); the correlated pattern keeps one of each.

@@ -9,6 +9,7 @@
 
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/random.hpp"
+#include "freqmc/patterns/detail.hpp"
 
 namespace freqmc {
 namespace patterns {
@@ -21,7 +22,8 @@ struct Poisson {
   std::uint64_t seed = 0;
 
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
-    detail::check_size(N);
+    detail::check_stream_count(N, "Poisson sampling");
+    detail::check_pattern_size(N, Dim, 0, "Poisson sampling");
     PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
     for (int j = 0; j < Dim; ++j) {
       const RandomStream stream(seed, realization, static_cast<std::uint32_t>(j));

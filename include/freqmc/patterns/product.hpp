@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include "freqmc/core/pattern.hpp"
+#include "freqmc/patterns/detail.hpp"
 
 namespace freqmc {
 namespace patterns {
@@ -16,6 +17,7 @@ SamplingPattern<D1 + D2> product(const SamplingPattern<D1>& first, const Samplin
   const std::size_t n1 = first.size(), n2 = second.size();
   if (n2 != 0 && n1 > static_cast<std::size_t>(Eigen::NumTraits<Eigen::Index>::highest()) / n2)
     detail::fail("a product of patterns of ", n1, " and ", n2, " points is too large");
+  detail::check_pattern_size(n1 * n2, D1 + D2, 0, "a product of patterns");
   PointMatrix<D1 + D2> points(D1 + D2, static_cast<Eigen::Index>(n1 * n2));
   Eigen::VectorXd weights(static_cast<Eigen::Index>(n1 * n2));
   for (std::size_t b = 0; b < n2; ++b)

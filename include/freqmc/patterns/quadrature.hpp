@@ -16,7 +16,8 @@
 // SIAM J. Sci. Comput. 35(2), 2013, eq. (3.2)) in long double for interior nodes, and
 // by the three-term recurrence in double-double for the kBoundaryNodes nodes nearest
 // each end (where the series does not converge). Weights 1/((1 − t²) P_n'(t)²) on
-// [0, 1]. Nodes within a few ulps, weights within 1e-14 relative, for n up to 10^6.
+// [0, 1]. Nodes within a few ulps, weights within 1e-14 relative, for n up to 10^6, the
+// largest n accepted (kMaxGaussLegendreNodes: the rule costs O(n) time and memory).
 #pragma once
 
 #include <algorithm>
@@ -32,6 +33,8 @@ namespace detail {
 
 inline constexpr long double kPi = 3.141592653589793238462643383279502884L;
 inline constexpr std::size_t kBoundaryNodes = 10;
+/// The largest Gauss–Legendre rule: the accuracy stated above is that of n ≤ 10^6.
+inline constexpr std::size_t kMaxGaussLegendreNodes = 1000000;
 
 /// A double-double number hi + lo, |lo| ≤ ulp(hi)/2 (T. J. Dekker, Numer. Math. 18,
 /// 1971): enough of it for the three-term recurrence below.
@@ -134,6 +137,7 @@ namespace patterns {
 /// Composite Simpson's rule with n intervals (n even, ≥ 2), wrapped onto the torus.
 inline SamplingPattern<1> simpson(std::size_t n) {
   if (n < 2 || n % 2 != 0) detail::fail("composite Simpson needs an even number of intervals n ≥ 2; n = ", n);
+  detail::check_pattern_size(n, 1, 0, "composite Simpson");
   PointMatrix<1> points(1, static_cast<Eigen::Index>(n));
   Eigen::VectorXd weights(static_cast<Eigen::Index>(n));
   const double h = 1.0 / static_cast<double>(n);
@@ -147,8 +151,10 @@ inline SamplingPattern<1> simpson(std::size_t n) {
 
 /// The n-point Gauss–Legendre rule on [0, 1] (nodes increasing).
 inline SamplingPattern<1> gauss_legendre(std::size_t n) {
-  if (n == 0) detail::fail("Gauss–Legendre needs n ≥ 1 nodes");
-  if (n > (std::size_t{1} << 40)) detail::fail("Gauss–Legendre with n = ", n, " nodes is beyond this implementation");
+  if (n == 0) detail::fail("Gauss–Legendre needs n ≥ 1 nodes; n = 0");
+  if (n > detail::kMaxGaussLegendreNodes)
+    detail::fail("Gauss–Legendre with n = ", n, " nodes: at most ", detail::kMaxGaussLegendreNodes,
+                 " are computed (to the accuracy stated)");
   PointMatrix<1> points(1, static_cast<Eigen::Index>(n));
   Eigen::VectorXd weights(static_cast<Eigen::Index>(n));
   long double cn = 4.0L / detail::kPi;  // C_n, for the asymptotic branch

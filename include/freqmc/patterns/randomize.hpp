@@ -8,12 +8,26 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "freqmc/core/concepts.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/random.hpp"
 
 namespace freqmc {
+namespace detail {
+
+/// Whether G(N, realization) is a SamplingPattern<G::dimension>.
+template <class G, class = void>
+struct returns_own_dimension : std::false_type {};
+template <class G>
+struct returns_own_dimension<G, std::void_t<decltype(G::dimension), decltype(std::declval<const G&>()(std::size_t{}, std::uint64_t{}))>>
+    : std::is_same<std::decay_t<decltype(std::declval<const G&>()(std::size_t{}, std::uint64_t{}))>,
+                   SamplingPattern<static_cast<int>(G::dimension)>> {};
+
+}  // namespace detail
+
 namespace patterns {
 
 /// `pattern` shifted by `shift` (each component in [0, 1)) on the torus.
@@ -39,6 +53,8 @@ template <class Generator>
 struct CranleyPatterson {
   static constexpr int dimension = Generator::dimension;
   static_assert(is_pattern_generator_v<Generator>, "freqmc: CranleyPatterson wraps a pattern generator");
+  static_assert(detail::returns_own_dimension<Generator>::value,
+                "freqmc: CranleyPatterson's generator must return a SamplingPattern of its own dimension");
 
   Generator base{};
   std::uint64_t seed = 0;

@@ -15,7 +15,8 @@
 namespace freqmc {
 namespace patterns {
 
-/// n^Dim points on the regular grid, coordinates (i + offset)/n, offset ∈ [0, 1).
+/// n^Dim points on the regular grid, coordinates (i + offset)/n, offset ∈ [0, 1),
+/// each rounded into its own cell [i/n, (i+1)/n).
 template <int Dim>
 SamplingPattern<Dim> regular(std::size_t n, double offset = 0.0) {
   if (n == 0) detail::fail("a regular grid needs n > 0 points per axis");
@@ -26,12 +27,13 @@ SamplingPattern<Dim> regular(std::size_t n, double offset = 0.0) {
       detail::fail("a regular grid of ", n, "^", Dim, " points is too large");
     count *= n;
   }
+  detail::check_pattern_size(count, Dim, 0, "a regular grid");
   PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(count));
   for (std::size_t i = 0; i < count; ++i) {
     std::size_t rest = i;
     for (int j = 0; j < Dim; ++j) {
-      points(j, static_cast<Eigen::Index>(i)) =
-          detail::stratum_point(static_cast<double>(rest % n), offset, static_cast<double>(n));
+      // Inside [m/n, (m+1)/n) exactly, whatever the rounding of (m + offset)/n.
+      points(j, static_cast<Eigen::Index>(i)) = detail::inside_stratum(rest % n, offset, n);
       rest /= n;
     }
   }

@@ -26,6 +26,7 @@
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/random.hpp"
+#include "freqmc/patterns/detail.hpp"
 #include "freqmc/patterns/scramble.hpp"
 #include "freqmc/patterns/sobol_direction_numbers.hpp"
 
@@ -109,6 +110,9 @@ enum class SobolRandomization {
 /// (seed, r, first_dimension + j); `none` ignores seed and realization.
 template <int Dim>
 struct Sobol {
+  static_assert(Dim >= 1, "freqmc: a Sobol' pattern needs a positive dimension");
+  static_assert(Dim <= detail::kSobolDimensions,
+                "freqmc: the Sobol' sequence has 1024 dimensions (Joe and Kuo's direction numbers)");
   static constexpr int dimension = Dim;
   static constexpr std::uint64_t max_points = std::uint64_t{1} << 32;
   std::uint64_t seed = 0;
@@ -122,7 +126,8 @@ struct Sobol {
     std::vector<std::uint32_t> digits(N);
     for (int j = 0; j < Dim; ++j) {
       const unsigned d = first_dimension + static_cast<unsigned>(j);
-      const std::uint64_t key = RandomStream(seed, realization, d).bits(0);
+      const std::uint64_t key =
+          randomization == SobolRandomization::none ? 0 : RandomStream(seed, realization, d).bits(0);
       const auto& v = matrices.v[d];
       // Natural order in O(1) per point: i and i + 1 differ in their trailing ones and
       // the zero above, so x_{i+1} = x_i XOR (v_0 ⊕ … ⊕ v_t), t = ctz(i + 1).
@@ -171,8 +176,9 @@ struct Sobol {
 
  private:
   void check(std::size_t N) const {
-    detail::check_size(N);
+    detail::check_enum(randomization, 4, "the Sobol' randomization");
     if (static_cast<std::uint64_t>(N) > max_points) detail::fail("the Sobol' sequence has 2^32 points; N = ", N, " asked for more");
+    detail::check_pattern_size(N, Dim, sizeof(std::uint32_t), "a Sobol' pattern");
     if (first_dimension > static_cast<unsigned>(detail::kSobolDimensions - Dim))  // no wrap-around
       detail::fail("the Sobol' sequence has ", detail::kSobolDimensions, " dimensions; dimensions ", first_dimension,
                    " … ", std::uint64_t{first_dimension} + Dim - 1, " were asked for");

@@ -31,6 +31,8 @@ class HaltonSampler {
   explicit HaltonSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble,
                          Randomization randomization = Randomization::owen)
       : seed_(seed), decorrelation_(decorrelation), randomization_(randomization) {
+    detail::check_decorrelation(decorrelation);
+    detail::check_enum(randomization, 3, "the Halton randomization");
     if (randomization == Randomization::none && decorrelation != Decorrelation::shared)
       detail::fail("a Halton sampler without randomization is one sequence for every pixel: use Decorrelation::shared");
   }
@@ -57,8 +59,10 @@ class LatticeSampler {
   /// The shift is the lattice's randomization: `scramble` draws one per pixel,
   /// `shift` adds a per-pixel shift to the shared one (the same distribution), and
   /// `shared` shifts every pixel alike.
-  explicit LatticeSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble) noexcept
-      : seed_(seed), decorrelation_(decorrelation) {}
+  explicit LatticeSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble)
+      : seed_(seed), decorrelation_(decorrelation) {
+    detail::check_decorrelation(decorrelation);
+  }
 
   /// Sample `index` of `pixel`, coordinate `dimension` < 3600, in [0, 1).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const {

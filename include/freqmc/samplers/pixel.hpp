@@ -35,8 +35,11 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/patterns/detail.hpp"
 #include "freqmc/patterns/scramble.hpp"
 
 namespace freqmc {
@@ -66,6 +69,11 @@ enum class Decorrelation {
 
 namespace detail {
 
+/// Refuses a Decorrelation that is none of the three (an integer cast to it).
+inline void check_decorrelation(samplers::Decorrelation decorrelation) {
+  check_enum(decorrelation, 3, "the decorrelation");
+}
+
 /// The key of pixel `pixel` under sampler seed `seed` (the whole 64-bit key is hashed).
 constexpr std::uint64_t pixel_seed(std::uint64_t seed, std::uint64_t pixel) noexcept {
   return hash_combine(seed, pixel);
@@ -93,7 +101,9 @@ constexpr double unit_from_53_bits(std::uint64_t bits) noexcept {
   return static_cast<double>(bits & ((std::uint64_t{1} << 53) - 1)) * 0x1.0p-53;
 }
 
-/// x + Δ mod 1 for x = a·2^-53 and Δ = the top 53 bits of `shift`: exact.
+/// x + Δ mod 1 for x = a·2^-53 and Δ = the top 53 bits of `shift`: exact. Any other
+/// x ∈ [0, 1) is first truncated to a = ⌊x·2^53⌋ (x·2^53 is exact, a scaling by a power
+/// of two, and no addition follows it, so no contraction can change a).
 constexpr double shift_mod_one(double x, std::uint64_t shift) noexcept {
   const auto a = static_cast<std::uint64_t>(x * 0x1.0p53);
   return unit_from_53_bits(a + (shift >> 11));
@@ -137,6 +147,12 @@ inline std::uint32_t z_order_rank(std::uint64_t seed, std::uint32_t x, std::uint
   return owen_scramble_fast(local << (32 - bits), tile_seed) >> (32 - bits);
 }
 
+/// Whether a sampler says how many bits its indices have (what ZOrder divides).
+template <class Sampler, class = void>
+struct has_index_bits : std::false_type {};
+template <class Sampler>
+struct has_index_bits<Sampler, std::void_t<decltype(std::declval<const Sampler&>().index_bits())>> : std::true_type {};
+
 }  // namespace detail
 
 namespace samplers {
@@ -149,6 +165,10 @@ namespace samplers {
 /// (the tile's key is what the sampler hashes), so no two pixels share samples.
 template <class Sampler>
 class ZOrder {
+  static_assert(::freqmc::detail::has_index_bits<Sampler>::value,
+                "freqmc: ZOrder needs a base-2 sampler that says how many index bits it has, index_bits() "
+                "(SobolSampler, Pmj02Sampler)");
+
  public:
   ZOrder(Sampler sampler, std::uint32_t samples_per_pixel, std::uint64_t seed = 0)
       : sampler_(sampler), seed_(seed) {

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <vector>
 
 #include "freqmc/core/error.hpp"
 #include "freqmc/patterns/pmj.hpp"
@@ -34,17 +35,21 @@ struct Pmj02SharedTable {
   std::vector<std::uint64_t> xy;  // x, y of point i at 2i, 2i + 1 (x·2^53)
 };
 inline const Pmj02SharedTable& pmj02_shared_table(int log2_count) {
+  if (log2_count < 0 || log2_count > kPmjMaxLevel)
+    fail("a PMJ02 table holds 2^0 to 2^", kPmjMaxLevel, " points; log2_count = ", log2_count);
   static std::mutex* const mutex = new std::mutex;
   static std::array<const Pmj02SharedTable*, kPmjMaxLevel + 1>* const tables =
       new std::array<const Pmj02SharedTable*, kPmjMaxLevel + 1>{};
   const std::lock_guard<std::mutex> lock(*mutex);
   const Pmj02SharedTable*& slot = (*tables)[static_cast<std::size_t>(log2_count)];
   if (slot == nullptr) {
-    const Pmj02Table t = pmj02_table(0, 0, log2_count);
-    auto* table = new Pmj02SharedTable{log2_count, std::vector<std::uint64_t>(2 * t.x.size())};
-    for (std::size_t i = 0; i < t.x.size(); ++i) {
-      table->xy[2 * i] = static_cast<std::uint64_t>(t.x[i] * 0x1.0p53);
-      table->xy[2 * i + 1] = static_cast<std::uint64_t>(t.y[i] * 0x1.0p53);
+    // The generator's own integers: no round trip through doubles.
+    std::vector<std::uint64_t> X, Y;
+    pmj_generate(PmjVariant::zero_two, 0, 0, std::size_t{1} << log2_count, X, Y);
+    auto* table = new Pmj02SharedTable{log2_count, std::vector<std::uint64_t>(2 * X.size())};
+    for (std::size_t i = 0; i < X.size(); ++i) {
+      table->xy[2 * i] = X[i];
+      table->xy[2 * i + 1] = Y[i];
     }
     slot = table;
   }
@@ -62,6 +67,7 @@ class Pmj02Sampler {
   explicit Pmj02Sampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble,
                         int log2_samples = 16)
       : seed_(seed), decorrelation_(decorrelation) {
+    detail::check_decorrelation(decorrelation);
     if (log2_samples < 0 || log2_samples > 24)
       detail::fail("a PMJ02 sampler holds 2^0 to 2^24 samples per pixel; 2^", log2_samples, " asked for");
     table_ = &detail::pmj02_shared_table(log2_samples);

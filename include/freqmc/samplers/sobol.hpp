@@ -33,6 +33,7 @@ class BasicSobolSampler {
 
   explicit BasicSobolSampler(std::uint64_t seed = 0, Decorrelation decorrelation = default_decorrelation())
       : seed_(seed), decorrelation_(decorrelation) {
+    detail::check_decorrelation(decorrelation);
     if (R == patterns::SobolRandomization::none && decorrelation != Decorrelation::shared)
       detail::fail("a Sobol' sampler without randomization is one sequence for every pixel: use Decorrelation::shared");
     if (R == patterns::SobolRandomization::none) detail::sobol_matrices();  // built now, not in a query

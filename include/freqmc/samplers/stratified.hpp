@@ -53,8 +53,10 @@ namespace samplers {
 /// Independent uniform values: plain Monte Carlo through the query API.
 class IndependentSampler {
  public:
-  explicit IndependentSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble) noexcept
-      : seed_(seed), decorrelation_(decorrelation) {}
+  explicit IndependentSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble)
+      : seed_(seed), decorrelation_(decorrelation) {
+    detail::check_decorrelation(decorrelation);
+  }
 
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const {
     const auto seeds = detail::pixel_seeds(seed_, decorrelation_, pixel.key);
@@ -75,6 +77,7 @@ class StratifiedSampler {
   StratifiedSampler(std::uint32_t strata_per_axis, std::uint64_t seed = 0,
                     Decorrelation decorrelation = Decorrelation::scramble)
       : n_(strata_per_axis), seed_(seed), decorrelation_(decorrelation) {
+    detail::check_decorrelation(decorrelation);
     if (n_ == 0 || n_ > 65535) detail::fail("a stratified sampler needs 1 to 65535 strata per axis; got ", n_);
   }
 
@@ -87,7 +90,7 @@ class StratifiedSampler {
         detail::permute(index, samples_per_pixel(), detail::pair_seed(seeds.base, pair));
     const std::uint32_t cell = (dimension & 1u) ? stratum / n_ : stratum % n_;
     const double u = RandomStream(seeds.base, 0, dimension).uniform(index);
-    const double x = detail::stratum_point(static_cast<double>(cell), u, static_cast<double>(n_));
+    const double x = detail::inside_stratum(cell, u, n_);
     return detail::shift_value(x, seeds.shift, dimension);
   }
 
