@@ -13,6 +13,7 @@ include(GNUInstallDirs)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(FFTW3 QUIET)
+find_package(nlohmann_json 3.2 QUIET)
 
 # The library: headers only. freqmc::freqmc needs Eigen; freqmc::fftw adds FFTW3 (GPL-2+).
 add_library(freqmc INTERFACE)
@@ -34,6 +35,13 @@ if(TARGET FFTW3::fftw3)
     target_link_libraries(freqmc_fftw_threads INTERFACE freqmc_fftw FFTW3::fftw3_threads)
     target_compile_definitions(freqmc_fftw_threads INTERFACE FREQMC_FFTW_THREADS)
   endif()
+endif()
+
+# Sweep results as JSON (freqmc/analysis/convergence_json.hpp): freqmc::json adds nlohmann-json.
+if(TARGET nlohmann_json::nlohmann_json)
+  add_library(freqmc_json INTERFACE)
+  add_library(freqmc::json ALIAS freqmc_json)
+  target_link_libraries(freqmc_json INTERFACE freqmc nlohmann_json::nlohmann_json)
 endif()
 
 if(FREQMC_INSTALL)

@@ -7,6 +7,9 @@
 #include <freqmc/analysis/convergence.hpp>
 #include <freqmc/analysis/sweep_prediction.hpp>
 #include <freqmc/freqmc.hpp>
+#ifdef FREQMC_HAVE_JSON
+#include <freqmc/analysis/convergence_json.hpp>
+#endif
 
 #include <cmath>
 #include <cstdint>
@@ -101,15 +104,17 @@ TEST_CASE("sweep shards merge to the bits of one run and survive JSON", "[conver
     CHECK(same_bits(merged.cells[i].moments(), whole.cells[i].moments()));
     CHECK(merged.cells[i].mse() == whole.cells[i].mse());
   }
+#ifdef FREQMC_HAVE_JSON
   std::stringstream json;
-  merged.write_json(json);
-  const SweepResult back = SweepResult::read_json(json);
+  write_sweep_json(json, merged);
+  const SweepResult back = read_sweep_json(json);
   REQUIRE(back.cells.size() == whole.cells.size());
   for (std::size_t i = 0; i < whole.cells.size(); ++i) {
     CHECK(back.cells[i].same_key(whole.cells[i]));
     CHECK(back.cells[i].errors == whole.cells[i].errors);
     CHECK(back.cells[i].realizations == whole.cells[i].realizations);
   }
+#endif
   // Overlapping shards are refused: their union would count a realization twice.
   SweepResult twice = a;
   CHECK_THROWS_WITH(twice.merge(a), Catch::Matchers::Contains("share realization"));
@@ -117,10 +122,12 @@ TEST_CASE("sweep shards merge to the bits of one run and survive JSON", "[conver
   CHECK_THROWS_WITH(run_sweep(samplers, integrands, Ns, ~std::uint64_t{0} - 3, 10), Catch::Matchers::Contains("overflow"));
   const std::vector<SweepSampler<2>> quoted = {sweep_sampler("a\"b", patterns::Poisson<2>{4})};
   CHECK_THROWS_WITH(run_sweep(quoted, integrands, Ns, 0, 2), Catch::Matchers::Contains("quote"));
+#ifdef FREQMC_HAVE_JSON
   SweepResult renamed = a;
   renamed.cells[0].sampler = "x\\y";
   std::stringstream bad;
-  CHECK_THROWS_AS(renamed.write_json(bad), invalid_argument);
+  CHECK_THROWS_AS(write_sweep_json(bad, renamed), invalid_argument);
+#endif
 }
 
 TEST_CASE("the spectral prediction matches measured errors of stationary samplers", "[convergence][prediction]") {

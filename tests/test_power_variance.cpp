@@ -180,9 +180,11 @@ TEST_CASE("radial averages: white noise is flat at 1 with anisotropy −10·log1
   // averaged over ≥ 20 rings the sd is ≤ 0.065, and 0.25 is 3.8 of them.
   REQUIRE(rings >= 20);
   CHECK(std::abs(ratio / rings - 1.0) < 0.25);
-  // Jitter's low-frequency dip: the first rings far below white noise.
+  // Jitter's low-frequency dip: the first rings far below white noise. Ring 0, [0, 1),
+  // holds no frequency k ≠ 0 (|k|₂ ≥ 1): no value, not a power of 0.
   const RadialProfile j = radial_average(expected_power(patterns::Jittered<2>{32}, 256, FrequencyGrid<2>(32), 0, 50).mean());
-  CHECK(j.mean[0] < 0.05);
+  CHECK(j.count[0] == 0);
+  CHECK(std::isnan(j.mean[0]));
   CHECK(j.mean[1] < 0.1);
   // CSV output parses back.
   std::ostringstream csv;

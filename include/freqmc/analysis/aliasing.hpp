@@ -11,22 +11,60 @@
 // partial sums, which the result lists for every K' ≤ K.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "freqmc/core/concepts.hpp"
+#include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/summation.hpp"
 #include "freqmc/spectrum/direct.hpp"
 
 namespace freqmc {
+namespace detail {
 
-/// The estimate I_N = Σ_i w_i f(x_i) (compensated sum).
+/// Throws `e` again with `context` (the realization, the cell…) in front of its message.
+template <class... Parts>
+[[noreturn]] void rethrow_with(const invalid_argument& e, const Parts&... context) {
+  std::string message = e.what();
+  const std::string prefix = "freqmc: ";
+  if (message.compare(0, prefix.size(), prefix) == 0) message.erase(0, prefix.size());
+  fail(context..., ": ", message);
+}
+
+/// Σ_i |w_i| (compensated; finite: patterns refuse weights whose Σ|w_i| overflows).
+template <class View>
+double weight_mass(const View& view) {
+  CompensatedSum mass;
+  for (std::size_t i = 0; i < view.size(); ++i) mass.add(std::abs(view.weight(i)));
+  return mass.value();
+}
+
+/// A tail bound must be a number ≥ 0; +∞ means that there is none (see AliasingError).
+inline void check_tail_bound(double tail, const char* what, std::int64_t K) {
+  if (!(tail >= 0.0)) fail(what, " for K = ", K, " is ", tail, ": a bound on Σ_{‖k‖∞>K} |f̂(k)| must be ≥ 0 (+inf: none)");
+}
+
+/// Realizations [first, first + count): at least one, and within 64 bits.
+inline void check_realizations(std::uint64_t first, std::uint64_t count, const char* who) {
+  if (count == 0) fail(who, ": count = 0 realizations: there is nothing to estimate");
+  if (count > ~std::uint64_t{0} - first)
+    fail(who, ": realizations ", first, " + ", count, " pass 2^64 − 1 (the range would wrap)");
+}
+
+}  // namespace detail
+
+/// The estimate I_N = Σ_i w_i f(x_i) (compensated sum). Refuses a value of f that is not
+/// finite (naming the point) and a sum that overflows.
 template <class Pattern, class F>
 double estimate(const Pattern& pattern, const F& f) {
   detail::require_pattern<Pattern>();
@@ -35,7 +73,18 @@ double estimate(const Pattern& pattern, const F& f) {
                 "freqmc: the integrand and the pattern have different dimensions");
   const auto view = detail::as_view(pattern);
   CompensatedSum sum;
-  for (std::size_t i = 0; i < view.size(); ++i) sum.add(view.weight(i) * static_cast<double>(f(view.point(i))));
+  for (std::size_t i = 0; i < view.size(); ++i) {
+    const double value = static_cast<double>(f(view.point(i))), term = view.weight(i) * value;
+    if (!std::isfinite(term)) {
+      if (!std::isfinite(value))
+        detail::fail("the integrand is ", value, " at point ", i, " ", detail::text<F::dimension>(view.point(i)),
+                     ": an estimate needs finite values");
+      detail::fail("w_i·f(x_i) overflows at point ", i, " ", detail::text<F::dimension>(view.point(i)),
+                   ": w_i = ", view.weight(i), ", f(x_i) = ", value);
+    }
+    sum.add(term);
+  }
+  if (!std::isfinite(sum.value())) detail::fail("the estimate Σ_i w_i f(x_i) over ", view.size(), " points overflows");
   return sum.value();
 }
 
@@ -43,7 +92,11 @@ double estimate(const Pattern& pattern, const F& f) {
 template <class Pattern, class F>
 double integration_error(const Pattern& pattern, const F& f) {
   detail::require_integral<F>();
-  return estimate(pattern, f) - static_cast<double>(f.integral());
+  const double integral = static_cast<double>(f.integral());
+  if (!std::isfinite(integral)) detail::fail("the integrand's integral() is ", integral, ": it must be finite");
+  const double error = estimate(pattern, f) - integral;
+  if (!std::isfinite(error)) detail::fail("the error I_N − I overflows (I = ", integral, ")");
+  return error;
 }
 
 /// The integrand's spectrum f̂(k) on every k of the grid.
@@ -51,7 +104,13 @@ template <class F, int Dim = F::dimension>
 Spectrum<Dim> integrand_spectrum(const F& f, const FrequencyGrid<Dim>& grid) {
   detail::require_coefficients<F>();
   Spectrum<Dim> out(grid);
-  for (std::size_t flat = 0; flat < grid.size(); ++flat) out[flat] = f.coefficient(grid.frequency(flat));
+  for (std::size_t flat = 0; flat < grid.size(); ++flat) {
+    const Frequency<Dim> k = grid.frequency(flat);
+    out[flat] = f.coefficient(k);
+    if (!std::isfinite(out[flat].real()) || !std::isfinite(out[flat].imag()))
+      detail::fail("the integrand's coefficient at k = ", detail::text<Dim>(k), " is (", out[flat].real(), ", ",
+                   out[flat].imag(), "): coefficients must be finite");
+  }
   return out;
 }
 
@@ -68,7 +127,9 @@ struct AliasingError {
   double worst_case = 0.0;
   /// ≥ |Σ_{‖k‖∞>K} f̂(k)·conj(Ŝ(k))|, what the band leaves out, when a finite bound
   /// exists. Then |(I_N − I) − value| ≤ truncation_bound + rounding_bound, up to the
-  /// rounding of the measured error itself.
+  /// rounding of the measured error itself. Absent when the integrand has no tail bound,
+  /// when its bound is +∞, or when Σ|w_i| times it overflows: never a false number (a
+  /// NaN or negative tail bound is refused).
   std::optional<double> truncation_bound;
   /// ≥ the rounding error of `value`: kDirectAccuracy·Σ|w_i|·Σ_{‖k‖∞≤K}|f̂(k)| for the
   /// pattern's spectrum (as direct_spectrum computes it) plus that of the sums here.
@@ -80,14 +141,16 @@ struct AliasingError {
   /// What the truncation bound means, or why there is none.
   const char* truncation() const noexcept {
     return bounded() ? "rigorous: |error - value| <= Σ|w_i| · Σ_{‖k‖∞>K} |f̂(k)| + rounding_bound"
-                     : "none: Σ|f̂(k)| diverges for this integrand (a discontinuity), so the spectral sum "
-                       "converges only as the limit of its partial sums (to the midpoint at a jump)";
+                     : "none: no finite bound on Σ_{‖k‖∞>K} |f̂(k)| (it diverges for a discontinuous integrand), "
+                       "so the spectral sum converges only as the limit of its partial sums (to the midpoint at a jump)";
   }
 };
 
 /// The error as aliasing at DC from both spectra on one grid: the pattern's Ŝ and the
 /// integrand's f̂ (reuse f̂ across patterns, Ŝ across integrands). `integrand_tail`,
-/// when given, is a rigorous bound on Σ_{‖k‖∞>K} |f̂(k)| for the grid's K.
+/// when given, is a rigorous bound on Σ_{‖k‖∞>K} |f̂(k)| for the grid's K: ≥ 0, or +∞
+/// for none; NaN or negative is refused. Spectra with a value that is not finite are
+/// refused, naming the frequency.
 template <class Pattern, int Dim>
 AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& pattern_spectrum,
                              const Spectrum<Dim>& integrand_spectrum, std::optional<double> integrand_tail = {}) {
@@ -98,6 +161,8 @@ AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& patter
     detail::fail("the pattern's spectrum (K = ", grid.bound(), ") and the integrand's (K = ",
                  integrand_spectrum.grid().bound(), ") are on different grids");
   const std::int64_t K = grid.bound();
+  if (integrand_tail) detail::check_tail_bound(*integrand_tail, "integrand_tail", K);
+  const double mass = detail::weight_mass(detail::as_view(pattern));
 
   std::vector<CompensatedSum> shells(static_cast<std::size_t>(K) + 1);
   CompensatedSum worst, l1;
@@ -107,6 +172,10 @@ AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& patter
   k.fill(-K);
   for (std::size_t flat = 0; flat < grid.size(); ++flat, detail::next_frequency<Dim>(k, K)) {
     const std::complex<double> fk = integrand_spectrum[flat], sk = pattern_spectrum[flat];
+    for (const auto& [value, whose] : {std::pair(fk, "integrand's"), std::pair(sk, "pattern's")})
+      if (!std::isfinite(value.real()) || !std::isfinite(value.imag()))
+        detail::fail("the ", whose, " spectrum at k = ", detail::text<Dim>(k), " is ", value,
+                     ": spectra must be finite");
     const std::int64_t m = max_norm<Dim>(k);
     l1.add(std::abs(fk));
     if (m == 0) {
@@ -127,13 +196,15 @@ AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& patter
   result.value = result.partial_sums.back();
   result.aliasing = aliasing.value();
   result.worst_case = worst.value();
-  const auto view = detail::as_view(pattern);
-  CompensatedSum mass;
-  for (std::size_t i = 0; i < view.size(); ++i) mass.add(std::abs(view.weight(i)));
+  if (!std::isfinite(result.worst_case) || !std::isfinite(result.value))
+    detail::fail("the spectral sum Σ |f̂(k)||Ŝ(k)| over K = ", K, " overflows");
   // Compensated sums of products: each term within 2u, the sums within 2u of Σ|terms|.
   const double terms = result.worst_case + std::abs(result.dc_term);
-  result.rounding_bound = detail::kDirectAccuracy * mass.value() * l1.value() + 8.0 * 0x1.0p-53 * terms;
-  if (integrand_tail) result.truncation_bound = detail::rounded_up(mass.value() * *integrand_tail, 4);
+  result.rounding_bound = detail::kDirectAccuracy * mass * l1.value() + 8.0 * 0x1.0p-53 * terms;
+  if (integrand_tail) {
+    const double bound = detail::rounded_up(mass * *integrand_tail, 4);
+    if (std::isfinite(bound)) result.truncation_bound = bound;
+  }
   return result;
 }
 
@@ -143,7 +214,11 @@ template <class Pattern, class F, int Dim = F::dimension>
 AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& pattern_spectrum, const F& f) {
   detail::require_coefficients<F>();
   std::optional<double> tail;
-  if constexpr (has_tail_bound_v<F>) tail = static_cast<double>(f.tail_bound(pattern_spectrum.grid().bound()));
+  if constexpr (has_tail_bound_v<F>) {
+    const std::int64_t K = pattern_spectrum.grid().bound();
+    tail = static_cast<double>(f.tail_bound(K));
+    detail::check_tail_bound(*tail, "the integrand's tail_bound(K)", K);
+  }
   return aliasing_error(pattern, pattern_spectrum, integrand_spectrum(f, pattern_spectrum.grid()), tail);
 }
 
@@ -159,11 +234,13 @@ AliasingError aliasing_error(const Pattern& pattern, const F& f, const Frequency
 template <class Pattern, class F, int Dim = F::dimension>
 Spectrum<Dim> error_contributions(const Pattern& pattern, const F& f, const FrequencyGrid<Dim>& grid) {
   detail::require_coefficients<F>();
+  const Spectrum<Dim> fk = integrand_spectrum(f, grid);
   Spectrum<Dim> out = direct_spectrum(pattern, grid);
   for (std::size_t flat = 0; flat < grid.size(); ++flat) {
     const Frequency<Dim> k = grid.frequency(flat);
-    const std::complex<double> fk = f.coefficient(k);
-    out[flat] = max_norm<Dim>(k) == 0 ? (out[flat] - 1.0) * fk : fk * std::conj(out[flat]);
+    out[flat] = max_norm<Dim>(k) == 0 ? (out[flat] - 1.0) * fk[flat] : fk[flat] * std::conj(out[flat]);
+    if (!std::isfinite(out[flat].real()) || !std::isfinite(out[flat].imag()))
+      detail::fail("the error contribution at k = ", detail::text<Dim>(k), " overflows");
   }
   return out;
 }

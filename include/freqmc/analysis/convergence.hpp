@@ -6,7 +6,8 @@
 // computed from the errors in realization order, so a sweep split into realization
 // ranges (shards, in as many processes or machines) and merged gives the same bits as
 // one run: merging concatenates and sorts, it never adds floating-point partial sums.
-// Results serialize to JSON (doubles printed with 17 significant digits: exact).
+// Results serialize to JSON through freqmc/analysis/convergence_json.hpp (target
+// freqmc::json, nlohmann-json; not included here, so that this header stays light).
 //
 // The rate: Var ∝ N^−α fitted by weighted least squares of log v̂ on log N over the
 // asymptotic range. The weights are the delta-method variances of log v̂,
@@ -26,9 +27,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
-#include <istream>
-#include <ostream>
-#include <sstream>
+#include <limits>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -42,12 +42,45 @@
 namespace freqmc {
 namespace detail {
 
-/// Sweep names go into JSON unescaped: no quote, backslash or control character.
+/// Sweep names become JSON strings, plot labels and benchmark names: non-empty, valid
+/// UTF-8, and no quote, backslash or control character.
 inline void check_sweep_name(const std::string& name) {
   if (name.empty()) fail("a sweep's sampler and integrand names must not be empty");
   for (const char c : name)
-    if (c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20)
+    if (c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
       fail("sweep name \"", name, "\" holds a quote, backslash or control character");
+  // UTF-8 (RFC 3629): a lead byte and its continuations, shortest form, no surrogates,
+  // at most U+10FFFF.
+  for (std::size_t i = 0; i < name.size();) {
+    const auto byte = [&](std::size_t j) { return j < name.size() ? static_cast<unsigned char>(name[j]) : 0u; };
+    const unsigned lead = byte(i);
+    const int extra = lead < 0x80 ? 0 : lead >= 0xC2 && lead <= 0xDF ? 1 : lead >= 0xE0 && lead <= 0xEF ? 2
+                                                     : lead >= 0xF0 && lead <= 0xF4 ? 3 : -1;
+    bool valid = extra >= 0;
+    for (int j = 1; valid && j <= extra; ++j) valid = (byte(i + static_cast<std::size_t>(j)) & 0xC0) == 0x80;
+    if (valid && extra >= 2) {
+      const unsigned second = byte(i + 1);
+      valid = !(lead == 0xE0 && second < 0xA0) && !(lead == 0xED && second >= 0xA0) && !(lead == 0xF0 && second < 0x90) &&
+              !(lead == 0xF4 && second >= 0x90);
+    }
+    if (!valid) fail("sweep name \"", name, "\" is not valid UTF-8 (byte ", i, ")");
+    i += static_cast<std::size_t>(extra) + 1;
+  }
+}
+
+/// A cell's invariants: as many errors as realizations, realizations strictly
+/// increasing, finite errors and a finite time ≥ 0. `where` names the cell.
+template <class Cell>
+void check_sweep_cell(const Cell& c, const std::string& where) {
+  if (c.errors.size() != c.realizations.size())
+    fail(where, " has ", c.realizations.size(), " realizations but ", c.errors.size(), " errors");
+  for (std::size_t i = 1; i < c.realizations.size(); ++i)
+    if (!(c.realizations[i - 1] < c.realizations[i]))
+      fail(where, ": realizations[", i, "] = ", c.realizations[i], " after ", c.realizations[i - 1],
+           ": realizations must increase strictly");
+  for (std::size_t i = 0; i < c.errors.size(); ++i)
+    if (!std::isfinite(c.errors[i])) fail(where, ": errors[", i, "] = ", c.errors[i], " is not finite");
+  if (!(c.seconds >= 0.0 && std::isfinite(c.seconds))) fail(where, ": seconds = ", c.seconds, " must be finite and ≥ 0");
 }
 
 }  // namespace detail
@@ -111,10 +144,18 @@ struct SweepCell {
   double mse_standard_error() const {
     if (errors.size() < 2) return HUGE_VAL;
     RunningMoments squares;
-    for (double e : errors) squares.add(e * e);
+    try {
+      for (double e : errors) squares.add(e * e);
+    } catch (const invalid_argument& e) {
+      detail::rethrow_with(e, "the squared errors of ", describe());
+    }
     return squares.standard_error();
   }
   bool same_key(const SweepCell& o) const { return sampler == o.sampler && integrand == o.integrand && N == o.N; }
+  /// "cell (sampler × integrand, N = …)", for messages.
+  std::string describe() const {
+    return "cell (" + sampler + " × " + integrand + ", N = " + std::to_string(N) + ")";
+  }
 };
 
 /// A power law Var ≈ c·N^−α fitted on log–log axes.
@@ -129,21 +170,35 @@ struct RateFit {
 };
 
 /// Fits v_i ≈ c·N_i^−α by weighted least squares on (log N_i, log v_i), weights
-/// (v_i/se_i)². Needs at least 3 points with v_i > 0 and finite se_i > 0.
+/// (v_i/se_i)². Every N_i must be finite and > 0, every v_i finite and ≥ 0, every se_i
+/// ≥ 0 (+∞ allowed); the fit uses the points with v_i > 0 and finite se_i > 0 (a cell
+/// integrated exactly, or with too few realizations for an error, carries no weight),
+/// and needs at least 3 of them.
 inline RateFit fit_rate(const std::vector<double>& N, const std::vector<double>& v, const std::vector<double>& se,
                         double confidence = 0.95) {
-  if (N.size() != v.size() || N.size() != se.size()) detail::fail("fit_rate: N, values and errors differ in length");
-  if (!(confidence > 0 && confidence < 1)) detail::fail("fit_rate: confidence ", confidence, " must lie in (0, 1)");
-  double sw = 0, sx = 0, sy = 0;
-  std::vector<double> x, y, w;
+  if (N.size() != v.size() || N.size() != se.size())
+    detail::fail("fit_rate: N, values and errors differ in length (", N.size(), ", ", v.size(), ", ", se.size(), ")");
+  const double alpha_level = 1 - confidence;
+  if (!(confidence > 0 && confidence < 1 && alpha_level >= 1e-300))
+    detail::fail("fit_rate: confidence ", confidence, " must lie in (0, 1), with 1 − confidence ≥ 1e-300");
+  std::vector<double> x, y, sigma;
   for (std::size_t i = 0; i < N.size(); ++i) {
-    if (!(N[i] > 0 && v[i] > 0 && se[i] > 0 && std::isfinite(se[i]))) continue;
-    const double sigma = se[i] / v[i];  // SD of log v̂ (delta method)
+    if (!(N[i] > 0 && std::isfinite(N[i]))) detail::fail("fit_rate: N[", i, "] = ", N[i], " must be finite and > 0");
+    if (!(v[i] >= 0 && std::isfinite(v[i]))) detail::fail("fit_rate: values[", i, "] = ", v[i], " must be finite and ≥ 0");
+    if (!(se[i] >= 0)) detail::fail("fit_rate: errors[", i, "] = ", se[i], " must be ≥ 0");
+    const double s = se[i] / v[i];  // SD of log v̂ (delta method)
+    if (!(v[i] > 0 && s > 0 && std::isfinite(s))) continue;
     x.push_back(std::log(N[i]));
     y.push_back(std::log(v[i]));
-    w.push_back(1 / (sigma * sigma));
+    sigma.push_back(s);
   }
   if (x.size() < 3) detail::fail("fit_rate needs 3 points with positive values and finite errors; it has ", x.size());
+  // Weights 1/σ_i² relative to the smallest σ (the fit does not change when they are all
+  // scaled), so that none overflows: w_i = (σ_min/σ_i)² ∈ (0, 1].
+  const double smallest = *std::min_element(sigma.begin(), sigma.end());
+  std::vector<double> w;
+  for (const double s : sigma) w.push_back((smallest / s) * (smallest / s));
+  double sw = 0, sx = 0, sy = 0;
   for (std::size_t i = 0; i < x.size(); ++i) sw += w[i], sx += w[i] * x[i], sy += w[i] * y[i];
   const double mx = sx / sw, my = sy / sw;
   double sxx = 0, sxy = 0;
@@ -153,16 +208,20 @@ inline RateFit fit_rate(const std::vector<double>& N, const std::vector<double>&
   const double slope = sxy / sxx;
   fit.alpha = -slope;
   fit.log_c = my - slope * mx;
-  double chi2 = 0;
+  double chi2 = 0;  // relative to σ_min²: the true χ² is chi2/σ_min²
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double r = y[i] - (fit.log_c + slope * x[i]);
     chi2 += w[i] * r * r;
   }
   const double dof = static_cast<double>(x.size()) - 2;
-  fit.chi2_per_dof = chi2 / dof;
+  const double spread = chi2 / dof;
+  fit.chi2_per_dof = spread / smallest / smallest;
   fit.points = x.size();
   fit.confidence = confidence;
-  fit.alpha_error = normal_quantile(1 - confidence) * std::sqrt(std::max(1.0, fit.chi2_per_dof) / sxx);
+  // SE(α̂)² = max(1, χ²/dof)/Σ_i (x_i − x̄)²/σ_i², which in the relative weights is
+  // max(σ_min², spread)/sxx (σ_min² may underflow where spread does not).
+  fit.alpha_error = normal_quantile(alpha_level) *
+                    (spread > smallest * smallest ? std::sqrt(spread / sxx) : smallest / std::sqrt(sxx));
   return fit;
 }
 
@@ -173,12 +232,18 @@ class SweepResult {
 
   /// Merges another shard: cells of the same key concatenate their realizations
   /// (which must not overlap), new cells are added. Exact: the result equals the
-  /// sweep run in one piece.
+  /// sweep run in one piece. Refuses cells that break a cell's invariants (as many
+  /// errors as realizations, realizations increasing, finite values) and leaves this
+  /// result as it was when it refuses.
   void merge(const SweepResult& other) {
+    for (std::size_t i = 0; i < other.cells.size(); ++i)
+      detail::check_sweep_cell(other.cells[i], "the merged shard's " + other.cells[i].describe());
+    std::vector<SweepCell> merged = cells;
+    for (std::size_t i = 0; i < merged.size(); ++i) detail::check_sweep_cell(merged[i], merged[i].describe());
     for (const SweepCell& c : other.cells) {
-      auto it = std::find_if(cells.begin(), cells.end(), [&](const SweepCell& d) { return d.same_key(c); });
-      if (it == cells.end()) {
-        cells.push_back(c);
+      auto it = std::find_if(merged.begin(), merged.end(), [&](const SweepCell& d) { return d.same_key(c); });
+      if (it == merged.end()) {
+        merged.push_back(c);
         continue;
       }
       std::vector<std::pair<std::uint64_t, double>> all;
@@ -194,7 +259,10 @@ class SweepResult {
       for (const auto& [r, e] : all) it->realizations.push_back(r), it->errors.push_back(e);
       it->seconds += c.seconds;
     }
-    sort();
+    sort(merged);
+    for (std::size_t i = 1; i < merged.size(); ++i)
+      if (merged[i].same_key(merged[i - 1])) detail::fail("merging sweep results that hold ", merged[i].describe(), " twice");
+    cells = std::move(merged);
   }
 
   /// The cell of a key, or null.
@@ -215,105 +283,67 @@ class SweepResult {
         v.push_back(m.variance());
         se.push_back(m.variance_standard_error());
       }
-    return fit_rate(n, v, se, confidence);
+    if (n.empty()) detail::fail("rate: no cell of sampler \"", sampler, "\" × integrand \"", integrand, "\" at N ≥ ", N_min);
+    try {
+      return fit_rate(n, v, se, confidence);
+    } catch (const invalid_argument& e) {
+      detail::rethrow_with(e, "rate of ", sampler, " × ", integrand);
+    }
   }
 
-  void sort() {
+  void sort() { sort(cells); }
+
+ private:
+  static void sort(std::vector<SweepCell>& cells) {
     std::sort(cells.begin(), cells.end(), [](const SweepCell& a, const SweepCell& b) {
       return std::tie(a.sampler, a.integrand, a.N) < std::tie(b.sampler, b.integrand, b.N);
     });
-  }
-
-  /// JSON: {"cells": [{"sampler": …, "integrand": …, "N": …, "seconds": …,
-  /// "realizations": [...], "errors": [...]}, …]}; names must not contain '"' or '\'.
-  void write_json(std::ostream& out) const {
-    for (const SweepCell& c : cells) detail::check_sweep_name(c.sampler), detail::check_sweep_name(c.integrand);
-    out << "{\"cells\": [";
-    char buffer[32];
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      const SweepCell& c = cells[i];
-      out << (i ? ",\n" : "\n") << "{\"sampler\": \"" << c.sampler << "\", \"integrand\": \"" << c.integrand
-          << "\", \"N\": " << c.N;
-      std::snprintf(buffer, sizeof buffer, "%.17g", c.seconds);
-      out << ", \"seconds\": " << buffer << ", \"realizations\": [";
-      for (std::size_t j = 0; j < c.realizations.size(); ++j) out << (j ? ", " : "") << c.realizations[j];
-      out << "], \"errors\": [";
-      for (std::size_t j = 0; j < c.errors.size(); ++j) {
-        std::snprintf(buffer, sizeof buffer, "%.17g", c.errors[j]);
-        out << (j ? ", " : "") << buffer;
-      }
-      out << "]}";
-    }
-    out << "\n]}\n";
-  }
-
-  /// Reads what write_json() writes.
-  static SweepResult read_json(std::istream& in) {
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string s = buffer.str();
-    SweepResult result;
-    std::size_t at = 0;
-    auto expect = [&](const char* token) {
-      at = s.find(token, at);
-      if (at == std::string::npos) detail::fail("sweep JSON: expected ", token);
-      at += std::char_traits<char>::length(token);
-    };
-    auto string_value = [&] {
-      expect("\"");
-      const std::size_t end = s.find('"', at);
-      if (end == std::string::npos) detail::fail("sweep JSON: unterminated string");
-      std::string v = s.substr(at, end - at);
-      at = end + 1;
-      return v;
-    };
-    auto number_list = [&](auto parse) {
-      expect("[");
-      const std::size_t end = s.find(']', at);
-      if (end == std::string::npos) detail::fail("sweep JSON: unterminated list");
-      std::istringstream list(s.substr(at, end - at));
-      std::string item;
-      std::vector<decltype(parse(std::string{}))> v;
-      while (std::getline(list, item, ','))
-        if (item.find_first_not_of(" \n") != std::string::npos) v.push_back(parse(item));
-      at = end + 1;
-      return v;
-    };
-    expect("\"cells\"");
-    while (s.find("\"sampler\"", at) != std::string::npos) {
-      SweepCell c;
-      expect("\"sampler\":");
-      c.sampler = string_value();
-      expect("\"integrand\":");
-      c.integrand = string_value();
-      expect("\"N\":");
-      c.N = std::stoull(s.substr(at));
-      expect("\"seconds\":");
-      c.seconds = std::stod(s.substr(at));
-      expect("\"realizations\":");
-      c.realizations = number_list([](const std::string& t) { return static_cast<std::uint64_t>(std::stoull(t)); });
-      expect("\"errors\":");
-      c.errors = number_list([](const std::string& t) { return std::stod(t); });
-      if (c.errors.size() != c.realizations.size()) detail::fail("sweep JSON: a cell's errors and realizations differ in count");
-      result.cells.push_back(std::move(c));
-    }
-    result.sort();
-    return result;
   }
 };
 
 /// Runs every sampler × integrand × N over realizations [first, first + count).
 /// Each realization draws one pattern per (sampler, N) and evaluates every integrand
-/// on it. `progress` (e.g. stderr) gets a line per (sampler, N).
+/// on it. `progress` (e.g. stderr) gets a line per (sampler, N). Refuses, before any
+/// work: empty lists, names that are empty, repeated or not JSON-safe, samplers or
+/// integrands without a function, N = 0 or repeated, no realizations, a range past
+/// 2^64 − 1, and results that would not fit in memory. An error that is not finite is
+/// refused, naming the sampler, integrand, N and realization; so is any refusal from
+/// the sampler or the integrand (the context is put in front of its message).
 template <int Dim>
 SweepResult run_sweep(const std::vector<SweepSampler<Dim>>& samplers, const std::vector<SweepIntegrand<Dim>>& integrands,
                       const std::vector<std::uint64_t>& Ns, std::uint64_t first, std::uint64_t count,
                       std::FILE* progress = nullptr) {
-  if (samplers.empty() || integrands.empty() || Ns.empty() || count == 0)
-    detail::fail("a sweep needs samplers, integrands, N and realizations");
-  if (count > ~std::uint64_t{0} - first) detail::fail("a sweep's realizations ", first, " + ", count, " overflow 64 bits");
-  for (const auto& s : samplers) detail::check_sweep_name(s.name);
-  for (const auto& f : integrands) detail::check_sweep_name(f.name);
+  if (samplers.empty()) detail::fail("run_sweep: no samplers");
+  if (integrands.empty()) detail::fail("run_sweep: no integrands");
+  if (Ns.empty()) detail::fail("run_sweep: no N");
+  detail::check_realizations(first, count, "run_sweep");
+  for (std::size_t i = 0; i < samplers.size(); ++i) {
+    detail::check_sweep_name(samplers[i].name);
+    if (!samplers[i].draw) detail::fail("run_sweep: sampler \"", samplers[i].name, "\" has no generator (empty draw)");
+    for (std::size_t j = 0; j < i; ++j)
+      if (samplers[j].name == samplers[i].name) detail::fail("run_sweep: two samplers are named \"", samplers[i].name, "\"");
+  }
+  for (std::size_t i = 0; i < integrands.size(); ++i) {
+    detail::check_sweep_name(integrands[i].name);
+    if (!integrands[i].error)
+      detail::fail("run_sweep: integrand \"", integrands[i].name, "\" has no error function (empty error)");
+    for (std::size_t j = 0; j < i; ++j)
+      if (integrands[j].name == integrands[i].name)
+        detail::fail("run_sweep: two integrands are named \"", integrands[i].name, "\"");
+  }
+  for (std::size_t i = 0; i < Ns.size(); ++i) {
+    if (Ns[i] == 0) detail::fail("run_sweep: N[", i, "] = 0 (a pattern needs at least one point)");
+    if constexpr (sizeof(std::size_t) < sizeof(std::uint64_t))
+      if (Ns[i] > std::numeric_limits<std::size_t>::max()) detail::fail("run_sweep: N[", i, "] = ", Ns[i], " exceeds size_t");
+    for (std::size_t j = 0; j < i; ++j)
+      if (Ns[j] == Ns[i]) detail::fail("run_sweep: N = ", Ns[i], " appears twice (N[", j, "] and N[", i, "])");
+  }
+  // Every cell keeps a realization index and an error per realization.
+  const std::size_t per_realization = sizeof(std::uint64_t) + sizeof(double);
+  const std::size_t cells = samplers.size() * integrands.size() * Ns.size();
+  if (count > std::numeric_limits<std::size_t>::max() / cells)
+    detail::fail("run_sweep: ", count, " realizations × ", cells, " cells overflow the address space");
+  detail::check_allocation(static_cast<std::size_t>(count) * cells, per_realization, "run_sweep: the table of errors");
   SweepResult result;
   for (const auto& s : samplers)
     for (const std::uint64_t N : Ns) {
@@ -323,19 +353,35 @@ SweepResult run_sweep(const std::vector<SweepSampler<Dim>>& samplers, const std:
         c.sampler = s.name;
         c.integrand = f.name;
         c.N = N;
+        c.realizations.reserve(static_cast<std::size_t>(count));
+        c.errors.reserve(static_cast<std::size_t>(count));
         result.cells.push_back(std::move(c));
       }
       using clock = std::chrono::steady_clock;
       double generation = 0;
       std::vector<double> evaluation(integrands.size(), 0.0);
-      for (std::uint64_t r = first; r < first + count; ++r) {
+      for (std::uint64_t r = first; r - first < count; ++r) {
         const auto t0 = clock::now();
-        const SamplingPattern<Dim> pattern = s.draw(static_cast<std::size_t>(N), r);
+        std::optional<SamplingPattern<Dim>> pattern;
+        try {
+          pattern.emplace(s.draw(static_cast<std::size_t>(N), r));
+        } catch (const invalid_argument& e) {
+          detail::rethrow_with(e, "run_sweep: sampler \"", s.name, "\" at N = ", N, ", realization ", r);
+        }
         auto t = clock::now();
         generation += std::chrono::duration<double>(t - t0).count();
         for (std::size_t j = 0; j < integrands.size(); ++j) {
-          result.cells[base + j].realizations.push_back(r);
-          result.cells[base + j].errors.push_back(integrands[j].error(pattern, r));
+          SweepCell& cell = result.cells[base + j];
+          double error = 0;
+          try {
+            error = integrands[j].error(*pattern, r);
+          } catch (const invalid_argument& e) {
+            detail::rethrow_with(e, "run_sweep: ", cell.describe(), ", realization ", r);
+          }
+          if (!std::isfinite(error))
+            detail::fail("run_sweep: ", cell.describe(), ", realization ", r, ": the error is ", error);
+          cell.realizations.push_back(r);
+          cell.errors.push_back(error);
           const auto t1 = clock::now();
           evaluation[j] += std::chrono::duration<double>(t1 - t).count();
           t = t1;

@@ -15,6 +15,7 @@
 // their cross terms are the subject of variance.hpp's predicted_variance.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -31,7 +32,11 @@ template <class F, int Dim = F::dimension>
 PowerSpectrum<Dim> integrand_power(const F& f, const FrequencyGrid<Dim>& grid) {
   const Spectrum<Dim> fk = integrand_spectrum(f, grid);
   PowerSpectrum<Dim> p(grid);
-  for (std::size_t a = 0; a < grid.size(); ++a) p[a] = std::norm(fk[a]);
+  for (std::size_t a = 0; a < grid.size(); ++a) {
+    p[a] = std::norm(fk[a]);
+    if (!std::isfinite(p[a]))
+      detail::fail("integrand_power: |f̂(k)|² overflows at k = ", detail::text<Dim>(grid.frequency(a)));
+  }
   return p;
 }
 
@@ -46,14 +51,22 @@ template <class Family, int Dim = std::decay_t<decltype(std::declval<const Famil
 FamilyPower<Dim> family_power(const Family& family, const FrequencyGrid<Dim>& grid, std::uint64_t first,
                               std::uint64_t count) {
   using F = std::decay_t<decltype(family(std::uint64_t{}))>;
-  if (count == 0 || count > ~std::uint64_t{0} - first)
-    detail::fail("family_power needs 1 to 2^64 − 1 − first members; ", count, " from ", first, " asked for");
+  detail::check_realizations(first, count, "family_power");
   FamilyPower<Dim> out{PowerSpectrum<Dim>(grid), 0.0};
-  for (std::uint64_t r = first; r < first + count; ++r) {
-    const F f = family(r);
-    const PowerSpectrum<Dim> p = integrand_power(f, grid);
-    for (std::size_t a = 0; a < grid.size(); ++a) out.power[a] += p[a] / static_cast<double>(count);
-    if constexpr (has_squared_norm_v<F>) out.squared_norm += static_cast<double>(f.squared_norm()) / static_cast<double>(count);
+  for (std::uint64_t r = first; r - first < count; ++r) {
+    try {
+      const F f = family(r);
+      const PowerSpectrum<Dim> p = integrand_power(f, grid);
+      for (std::size_t a = 0; a < grid.size(); ++a) out.power[a] += p[a] / static_cast<double>(count);
+      if constexpr (has_squared_norm_v<F>) {
+        const double norm = static_cast<double>(f.squared_norm());
+        if (!(norm >= 0.0 && std::isfinite(norm)))
+          detail::fail("squared_norm() is ", norm, ": ∫f² must be finite and ≥ 0");
+        out.squared_norm += norm / static_cast<double>(count);
+      }
+    } catch (const invalid_argument& e) {
+      detail::rethrow_with(e, "family_power: member ", r);
+    }
   }
   if constexpr (!has_squared_norm_v<F>) out.squared_norm = -1;
   return out;
@@ -64,21 +77,33 @@ FamilyPower<Dim> family_power(const Family& family, const FrequencyGrid<Dim>& gr
 /// (realizations independent of those it is compared with), and the white tail.
 struct SpectralPrediction {
   double band = 0;           // over the grid
-  double band_error = 0;     // standard error of `band` from E P's estimate
+  double band_error = 0;     // standard error of `band` from E P's estimate (+∞ from one realization)
   double tail = 0;           // (‖f‖² − Σ F)/N, 0 when ‖f‖² is unknown
   double mse() const noexcept { return band + tail; }
 };
+/// Refuses N = 0, an expected power without realizations, grids that differ, a NaN
+/// squared norm (< 0 means unknown) and integrand powers that are not finite and ≥ 0.
 template <int Dim>
 SpectralPrediction spectral_mse(const ExpectedPower<Dim>& pattern, std::size_t N, const PowerSpectrum<Dim>& integrand,
                                 double squared_norm = -1) {
-  if (pattern.grid() != integrand.grid()) detail::fail("spectral_mse: the pattern's and the integrand's grids differ");
+  if (pattern.grid() != integrand.grid())
+    detail::fail("spectral_mse: the pattern's grid (K = ", pattern.grid().bound(), ") and the integrand's (K = ",
+                 integrand.grid().bound(), ") differ");
+  if (N == 0) detail::fail("spectral_mse: N = 0 points");
+  if (pattern.realizations() == 0) detail::fail("spectral_mse: the expected power spectrum has no realizations");
+  if (std::isnan(squared_norm) || squared_norm == HUGE_VAL)
+    detail::fail("spectral_mse: squared_norm = ", squared_norm, " (a finite ∫f², or < 0 for unknown)");
   const auto& grid = pattern.grid();
   CompensatedSum band, variance, inside;
   for (std::size_t a = 0; a < grid.size(); ++a) {
+    if (!(integrand[a] >= 0.0 && std::isfinite(integrand[a])))
+      detail::fail("spectral_mse: the integrand's power at k = ", detail::text<Dim>(grid.frequency(a)), " is ",
+                   integrand[a], ": it must be finite and ≥ 0");
     inside.add(integrand[a]);
     if (max_norm<Dim>(grid.frequency(a)) == 0) continue;
     const RunningMoments& m = pattern.moments(a);
     band.add(integrand[a] * m.mean() / static_cast<double>(N));
+    if (pattern.realizations() < 2) continue;  // no standard error from one realization
     const double se = integrand[a] * m.standard_error() / static_cast<double>(N);
     variance.add(se * se);
   }
@@ -87,7 +112,7 @@ SpectralPrediction spectral_mse(const ExpectedPower<Dim>& pattern, std::size_t N
   // The frequencies' estimates are correlated (k and −k are equal for real patterns):
   // summing variances of the 2 members of each ± pair as independent would undercount
   // by up to 2, so the sum is doubled.
-  out.band_error = std::sqrt(2 * variance.value());
+  out.band_error = pattern.realizations() < 2 ? HUGE_VAL : std::sqrt(2 * variance.value());
   if (squared_norm >= 0) out.tail = std::max(0.0, squared_norm - inside.value()) / static_cast<double>(N);
   return out;
 }

@@ -77,12 +77,22 @@ inline double uniform_power_deficit(std::int64_t k, std::int64_t n) noexcept {
 
 inline bool divides(std::int64_t n, std::int64_t k) noexcept { return k % n == 0; }
 
+/// Strata counts of the second-moment models: 1 ≤ n ≤ 2^62, so that k mod n and the
+/// reduction into (−n/2, n/2] cannot overflow.
+inline void check_strata(std::int64_t n, const char* what) {
+  if (n < 1 || n > (std::int64_t{1} << 62)) fail(what, " = ", n, " must lie in [1, 2^62]");
+}
+
 }  // namespace detail
 
 /// Independent uniform points with weights 1/N: μ(k) = [k = 0], C(k, k) = 1/N (k ≠ 0).
 template <int Dim>
 struct PoissonMoments {
   static constexpr int dimension = Dim;
+  /// N ≥ 1 points.
+  PoissonMoments(std::size_t points) : N(points) {
+    if (N == 0) detail::fail("PoissonMoments: N = 0 points (a pattern needs at least one)");
+  }
   std::size_t N;
   bool stationary() const noexcept { return true; }
   std::array<std::int64_t, Dim> period() const noexcept { return {}; }
@@ -100,6 +110,8 @@ struct PoissonMoments {
 template <int Dim>
 struct JitteredMoments {
   static constexpr int dimension = Dim;
+  /// n ≥ 1 strata per axis, at most 2^62 (k mod n stays within 64 bits).
+  JitteredMoments(std::int64_t strata) : n(strata) { detail::check_strata(n, "JitteredMoments: strata per axis n"); }
   std::int64_t n;
   bool stationary() const noexcept { return false; }
   std::array<std::int64_t, Dim> period() const noexcept {
@@ -150,6 +162,8 @@ struct JitteredMoments {
 template <int Dim>
 struct LatinHypercubeMoments {
   static constexpr int dimension = Dim;
+  /// N ≥ 1 points (strata per axis), at most 2^62.
+  LatinHypercubeMoments(std::int64_t points) : N(points) { detail::check_strata(N, "LatinHypercubeMoments: points N"); }
   std::int64_t N;
   bool stationary() const noexcept { return false; }
   std::array<std::int64_t, Dim> period() const noexcept {
@@ -203,8 +217,9 @@ struct LatinHypercubeMoments {
     return 1.0 / n + (n - 1.0) / n * product;
   }
   /// Var_LHS ≤ N/(N − 1)·Var_MC = ‖r‖²/(N − 1) (A. B. Owen, "Monte Carlo variance of
-  /// scrambled net quadrature", SIAM J. Numer. Anal. 34(5), 1997, for Latin hypercubes).
-  double remainder_factor() const noexcept { return 1.0 / (static_cast<double>(N) - 1.0); }
+  /// scrambled net quadrature", SIAM J. Numer. Anal. 34(5), 1997, for Latin hypercubes);
+  /// N = 1 is one uniform point, Var = ‖r‖².
+  double remainder_factor() const noexcept { return N == 1 ? 1.0 : 1.0 / (static_cast<double>(N) - 1.0); }
   double max_mean_power() const noexcept { return 0.0; }
 };
 
@@ -215,16 +230,19 @@ struct FixedPatternMoments {
   Spectrum<Dim> spectrum;
   double mass = 0.0;  // Σ_i |w_i|
   template <class Pattern>
-  FixedPatternMoments(const Pattern& p, const FrequencyGrid<Dim>& grid) : spectrum(direct_spectrum(p, grid)) {
+  FixedPatternMoments(const Pattern& p, const FrequencyGrid<Dim>& grid)
+      : spectrum(direct_spectrum(p, grid)), mass(detail::weight_mass(detail::as_view(p))) {
     detail::require_pattern<Pattern>();
-    const auto view = detail::as_view(p);
-    CompensatedSum m;
-    for (std::size_t i = 0; i < view.size(); ++i) m.add(std::abs(view.weight(i)));
-    mass = m.value();
   }
   bool stationary() const noexcept { return true; }  // no randomness: no cross terms
   std::array<std::int64_t, Dim> period() const noexcept { return {}; }
-  std::complex<double> mean(const Frequency<Dim>& k) const { return spectrum.at(k); }
+  /// Ŝ(k) on the grid the model was made for; refused outside it.
+  std::complex<double> mean(const Frequency<Dim>& k) const {
+    if (!spectrum.grid().contains(k))
+      detail::fail("FixedPatternMoments: its spectrum was computed for K = ", spectrum.grid().bound(), ", and k = ",
+                   detail::text<Dim>(k), " lies outside");
+    return spectrum(k);
+  }
   std::complex<double> covariance(const Frequency<Dim>&, const Frequency<Dim>&) const noexcept { return 0.0; }
   double remainder_factor() const noexcept { return 0.0; }  // deterministic
   /// sup over all k ≠ 0 (in the band or not) of |Ŝ(k)|² ≤ (Σ_i|w_i|)², for weights of
@@ -258,7 +276,8 @@ struct VariancePrediction {
   double variance = 0.0;  // Var[I_N]
   double bias = 0.0;      // E[I_N] − I
   bool stationary = true; // true: Σ_k |f̂(k)|² C(k, k); false: the full form with cross terms
-  /// ≥ |√Var[I_N] − √variance|, what the band leaves out, when it is known.
+  /// ≥ |√Var[I_N] − √variance|, what the band leaves out, when it is known (absent when
+  /// the integrand gives neither ∫f² nor a finite tail bound).
   std::optional<double> std_truncation_bound;
   const char* form() const noexcept {
     return stationary ? "stationary: sum over k of |f(k)|^2 C(k,k)"
@@ -277,6 +296,21 @@ VariancePrediction predicted_variance(const Model& model, const F& f, const Freq
   detail::require_coefficients<F>();
   static_assert(Model::dimension == Dim, "freqmc: the model and the integrand have different dimensions");
   const Spectrum<Dim> fk = integrand_spectrum(f, grid);
+  // What the band leaves out, checked before the sums: ≥ ‖r‖².
+  std::optional<double> high_pass;
+  if constexpr (has_squared_norm_v<F>) {
+    const double norm = static_cast<double>(f.squared_norm());
+    if (!(norm >= 0.0 && std::isfinite(norm)))
+      detail::fail("the integrand's squared_norm() is ", norm, ": ∫f² must be finite and ≥ 0");
+    CompensatedSum inside;
+    for (std::size_t a = 0; a < grid.size(); ++a) inside.add(std::norm(fk[a]));
+    // The difference of two nearly equal sums: allow their rounding, 8u·‖f‖².
+    high_pass = std::max(0.0, norm - inside.value()) + 8.0 * 0x1.0p-53 * norm;
+  } else if constexpr (has_tail_bound_v<F>) {
+    const double tail = static_cast<double>(f.tail_bound(grid.bound()));
+    detail::check_tail_bound(tail, "the integrand's tail_bound(K)", grid.bound());
+    high_pass = tail * tail;
+  }
   const std::int64_t K = grid.bound();
   VariancePrediction out;
   out.stationary = model.stationary();
@@ -310,18 +344,13 @@ VariancePrediction predicted_variance(const Model& model, const F& f, const Freq
   }
   out.variance = std::max(variance.value(), 0.0);
   out.bias = mean.value() - static_cast<double>(fk(Frequency<Dim>{}).real());
-  std::optional<double> high_pass;  // ≥ ‖r‖²
-  if constexpr (has_squared_norm_v<F>) {
-    CompensatedSum inside;
-    for (std::size_t a = 0; a < grid.size(); ++a) inside.add(std::norm(fk[a]));
-    const double norm = static_cast<double>(f.squared_norm());
-    // The difference of two nearly equal sums: allow their rounding, 8u·‖f‖².
-    high_pass = std::max(0.0, norm - inside.value()) + 8.0 * 0x1.0p-53 * norm;
-  } else if constexpr (has_tail_bound_v<F>) {
-    const double tail = static_cast<double>(f.tail_bound(K));
-    high_pass = tail * tail;
+  if (!std::isfinite(variance.value()) || !std::isfinite(out.bias))
+    detail::fail("predicted_variance: the spectral sums over K = ", K, " overflow (variance ", variance.value(), ", bias ",
+                 out.bias, ")");
+  if (high_pass) {
+    const double bound = std::sqrt(model.remainder_factor() * *high_pass);
+    if (std::isfinite(bound)) out.std_truncation_bound = bound;  // +∞ (an infinite tail): no bound
   }
-  if (high_pass) out.std_truncation_bound = std::sqrt(model.remainder_factor() * *high_pass);
   return out;
 }
 
@@ -333,8 +362,15 @@ RunningMoments measured_error(const Generator& generator, std::size_t N, const F
                               std::uint64_t count) {
   static_assert(is_pattern_generator_v<Generator>, "freqmc: measured_error needs a pattern generator G(N, realization)");
   detail::require_integral<F>();
+  detail::check_realizations(first, count, "measured_error");
   RunningMoments m;
-  for (std::uint64_t r = first; r < first + count; ++r) m.add(integration_error(generator(N, r), f));
+  for (std::uint64_t r = first; r - first < count; ++r) {
+    try {
+      m.add(integration_error(generator(N, r), f));
+    } catch (const invalid_argument& e) {
+      detail::rethrow_with(e, "measured_error: realization ", r);
+    }
+  }
   return m;
 }
 
