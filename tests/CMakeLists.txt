@@ -88,3 +88,52 @@ add_test(NAME "consumer: add_subdirectory"
     -DCXX=${CMAKE_CXX_COMPILER}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake")
 set_tests_properties("consumer: find_package after install" "consumer: add_subdirectory" PROPERTIES TIMEOUT 600)
+
+# ---- Sweep JSON and fuzzing of the file readers (tests/fuzz/) --------------------------
+# The JSON reader and writer (freqmc::json, when nlohmann-json was found) in the tests
+# that use them.
+if(TARGET freqmc::json)
+  foreach(name test_convergence test_battery_analysis)
+    if(TARGET ${name})
+      target_link_libraries(${name} PRIVATE freqmc::json)
+      target_compile_definitions(${name} PRIVATE FREQMC_HAVE_JSON)
+    endif()
+  endforeach()
+endif()
+# A seeded mutation loop over every file reader, in the suite: each mutated file is
+# read back as a valid result or refused with freqmc::invalid_argument.
+if(TARGET freqmc::fftw)
+  add_executable(test_fuzz_readers fuzz/test_fuzz_readers.cpp)
+  target_link_libraries(test_fuzz_readers PRIVATE freqmc::fftw freqmc_project_options Catch2::Catch2WithMain)
+  target_compile_definitions(test_fuzz_readers PRIVATE
+    FREQMC_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
+  if(TARGET freqmc::json)
+    target_link_libraries(test_fuzz_readers PRIVATE freqmc::json)
+    target_compile_definitions(test_fuzz_readers PRIVATE FREQMC_HAVE_JSON)
+  endif()
+  catch_discover_tests(test_fuzz_readers TEST_PREFIX "test_fuzz_readers: " PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No tests ran")
+endif()
+# libFuzzer targets, one per reader (clang only; not part of ctest): see tests/fuzz/README.md.
+option(FREQMC_BUILD_FUZZERS "Build the libFuzzer targets of the file readers (clang)" OFF)
+if(FREQMC_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FREQMC_BUILD_FUZZERS needs clang (-fsanitize=fuzzer); the compiler is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  set(FREQMC_FUZZERS)
+  if(TARGET freqmc::fftw)
+    list(APPEND FREQMC_FUZZERS fuzz_expected_power)
+  endif()
+  if(TARGET freqmc::json)
+    list(APPEND FREQMC_FUZZERS fuzz_sweep_json)
+  endif()
+  foreach(name IN LISTS FREQMC_FUZZERS)
+    add_executable(${name} fuzz/${name}.cpp)
+    if(name STREQUAL "fuzz_expected_power")
+      target_link_libraries(${name} PRIVATE freqmc::fftw)
+    else()
+      target_link_libraries(${name} PRIVATE freqmc::json)
+    endif()
+    target_compile_options(${name} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endforeach()
+endif()
