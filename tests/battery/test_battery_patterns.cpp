@@ -37,6 +37,7 @@ using namespace freqmc;
 namespace {
 
 __extension__ typedef __float128 quad;
+__extension__ typedef unsigned __int128 u128;
 
 constexpr std::uint64_t kU64Max = std::numeric_limits<std::uint64_t>::max();
 constexpr std::size_t kSizeMax = std::numeric_limits<std::size_t>::max();
@@ -334,9 +335,9 @@ TEST_CASE("battery patterns: counts a structure needs", "[battery]") {
   run.holds("RankOneLattice with g = (0, UINT64_MAX): axis 0 is 0, axis 1 is i·(2^64 − 1 mod N)/N", [] {
     const std::size_t N = 1000;
     const auto p = patterns::RankOneLattice<2>{0, false, {0, kU64Max}}(N);
-    const unsigned __int128 g = kU64Max % N;
+    const u128 g = kU64Max % N;
     for (std::size_t i = 0; i < N; ++i) {
-      const auto r = static_cast<std::uint64_t>((static_cast<unsigned __int128>(i) * g) % N);
+      const auto r = static_cast<std::uint64_t>((static_cast<u128>(i) * g) % N);
       if (p.coordinate(0, i) != 0.0 || p.coordinate(1, i) != static_cast<double>(r) / static_cast<double>(N)) return false;
     }
     return true;
