@@ -58,7 +58,7 @@ inline void check_tail_bound(double tail, const char* what, std::int64_t K) {
 inline void check_realizations(std::uint64_t first, std::uint64_t count, const char* who) {
   if (count == 0) fail(who, ": count = 0 realizations: there is nothing to estimate");
   if (count > ~std::uint64_t{0} - first)
-    fail(who, ": realizations ", first, " + ", count, " pass 2^64 − 1 (the range would wrap)");
+    fail(who, ": realizations ", first, " + ", count, " overflow 64 bits (the range would wrap)");
 }
 
 }  // namespace detail
