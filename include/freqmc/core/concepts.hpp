@@ -7,7 +7,8 @@
 // and, optionally, each capability an analysis may need:
 //   double integral() const;                                          // I = f̂(0)
 //   std::complex<double> coefficient(const freqmc::Frequency<Dim>&) const;  // f̂(k)
-//   double tail_bound(std::int64_t K) const;  // ≥ Σ_{‖k‖∞>K} |f̂(k)|, rigorous
+//   double tail_bound(std::int64_t K) const;  // K ≥ 0: ≥ Σ_{‖k‖∞>K} |f̂(k)|, rigorous,
+//                                              // a number ≥ 0 (+inf: no finite bound)
 //   double squared_norm() const;              // ∫ f² = Σ_k |f̂(k)|² (Parseval)
 // Traits detect each one; an analysis that lacks one stops compilation with a
 // static_assert that says what to add. With C++20 the same tests are concepts.
