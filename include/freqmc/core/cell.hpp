@@ -6,10 +6,17 @@
 // per use: where a product feeds only an addition it is fused, where it is also needed
 // on its own it is rounded first. An index computed from x·n in two places can then
 // differ by one when x·n lies within an ulp of an integer (x = m/n, the library's own
-// grids): ⌈fl(x·n) − c⌉ ≠ ⌈x·n − c⌉. Every index freqmc derives from a product goes
-// through rounded_product(), whose result the compiler cannot fuse into what follows.
+// grids): ⌈fl(x·n) − c⌉ ≠ ⌈x·n − c⌉. So every integer freqmc takes from a product
+// comes from one of these functions, the same whether or not the compiler contracts:
+//   rounded_product(a, b)   fl(a·b), opaque to contraction (the fast spectrum's taps,
+//                           which split x·n = fl(x·n) + e exactly);
+//   stratum_of(x, n)        the exact ⌊x·n⌋, decided by the sign of an fma (strata and
+//                           grid cells of the pattern generators and samplers);
+//   inside_stratum(c, u, n) (c + u)/n rounded into its stratum.
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace freqmc {
@@ -31,11 +38,35 @@ inline double rounded_product(double a, double b) noexcept {
   return p;
 }
 
-/// The cell ⌊x·n⌋ of x ∈ [0, 1) on a grid of n ≥ 1 cells, in [0, n) (fl(x·n) < n for
-/// x < 1 and n ≤ 2^53; the clamp covers larger n).
-inline std::int64_t cell_of(double x, std::int64_t n) noexcept {
-  const auto c = static_cast<std::int64_t>(rounded_product(x, static_cast<double>(n)));
-  return c < n ? c : n - 1;
+/// The largest number of cells a stratum function handles: up to 2^52 cells, every
+/// stratum [c/n, (c+1)/n) ⊂ [0, 1) holds at least two doubles.
+inline constexpr std::size_t kMaxStrata = std::size_t{1} << 52;
+
+/// The exact ⌊x·n⌋ for x ∈ [0, 1) and 1 ≤ n ≤ kMaxStrata, clamped to [0, n). Rounding
+/// to nearest is monotone and integers up to 2^53 are doubles, so p = fl(x·n) lies
+/// strictly between two integers only if x·n does, and ⌊p⌋ is ⌊x·n⌋ unless p is an
+/// integer c above x·n: the sign of the exact x·n − c (fma) settles that case.
+inline std::size_t stratum_of(double x, std::size_t n) noexcept {
+  const double cells = static_cast<double>(n), p = x * cells;
+  auto c = static_cast<std::size_t>(p);
+  if (c >= n) c = n - 1;
+  if (c > 0 && static_cast<double>(c) >= p && std::fma(x, cells, -static_cast<double>(c)) < 0.0) --c;
+  return c;
+}
+
+/// (cell + u)/cells for u ∈ [0, 1), rounded so that cell ≤ x·cells < cell + 1 holds
+/// exactly (so stratum_of(x, cells) = cell, and x < 1): plain rounding may leave the
+/// stratum (1/3 rounds below 1/3; cell + u may round up to cell + 1). As in stratum_of,
+/// fl(x·cells) strictly inside (cell, cell + 1) proves it; otherwise fma signs decide.
+/// cells ≤ kMaxStrata.
+inline double inside_stratum(std::size_t cell, double u, std::size_t cells) noexcept {
+  const double c = static_cast<double>(cell), n = static_cast<double>(cells);
+  double x = (c + u) / n;
+  const double p = x * n;
+  if (p > c && p < c + 1.0) return x;
+  while (std::fma(x, n, -(c + 1.0)) >= 0.0) x = std::nextafter(x, 0.0);
+  while (std::fma(x, n, -c) < 0.0) x = std::nextafter(x, 1.0);
+  return x;
 }
 
 }  // namespace detail

@@ -1,19 +1,16 @@
 // SPDX-License-Identifier: MIT
 // freqmc/patterns/detail.hpp — small helpers shared by the pattern generators.
 //
-// Integers from floating point. GCC fuses a·b + c into one FMA wherever FMA
-// instructions are enabled (-march=native: -ffp-contract=fast), per use, so an index
-// computed from a product in two places may differ by one. The pattern generators and
-// samplers take every stratum or cell of a coordinate from inside_stratum() and
-// stratum_of(), which decide by the sign of x·n − c computed exactly (std::fma, one
-// rounding): the same integer with or without contraction, and the exact ⌊x·n⌋ rather
-// than ⌊fl(x·n)⌋. Counts (exact roots) are computed in integers.
+// The pattern generators and samplers take every stratum or cell of a coordinate from
+// stratum_of() and inside_stratum() (core/cell.hpp); counts (exact roots) are computed
+// in integers.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
+#include "freqmc/core/cell.hpp"
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
 #include "freqmc/core/pattern.hpp"
@@ -53,37 +50,6 @@ inline int leading_zeros64(std::uint64_t w) noexcept {
 
 /// The largest double below 1.
 inline constexpr double kBelowOne = 1.0 - 0x1.0p-53;
-
-/// The largest number of cells a stratum function handles: up to 2^52 cells, every
-/// stratum [c/n, (c+1)/n) ⊂ [0, 1) holds at least two doubles.
-inline constexpr std::size_t kMaxStrata = std::size_t{1} << 52;
-
-/// The exact ⌊x·n⌋ for x ∈ [0, 1) and 1 ≤ n ≤ kMaxStrata, clamped to [0, n). Rounding
-/// to nearest is monotone and integers up to 2^53 are doubles, so p = fl(x·n) lies
-/// strictly between two integers only if x·n does, and ⌊p⌋ is ⌊x·n⌋ unless p is an
-/// integer c above x·n: the sign of the exact x·n − c (fma) settles that case.
-inline std::size_t stratum_of(double x, std::size_t n) noexcept {
-  const double cells = static_cast<double>(n), p = x * cells;
-  auto c = static_cast<std::size_t>(p);
-  if (c >= n) c = n - 1;
-  if (c > 0 && static_cast<double>(c) >= p && std::fma(x, cells, -static_cast<double>(c)) < 0.0) --c;
-  return c;
-}
-
-/// (cell + u)/cells for u ∈ [0, 1), rounded so that cell ≤ x·cells < cell + 1 holds
-/// exactly (so stratum_of(x, cells) = cell, and x < 1): plain rounding may leave the
-/// stratum (1/3 rounds below 1/3; cell + u may round up to cell + 1). As in stratum_of,
-/// fl(x·cells) strictly inside (cell, cell + 1) proves it; otherwise fma signs decide.
-/// cells ≤ kMaxStrata.
-inline double inside_stratum(std::size_t cell, double u, std::size_t cells) noexcept {
-  const double c = static_cast<double>(cell), n = static_cast<double>(cells);
-  double x = (c + u) / n;
-  const double p = x * n;
-  if (p > c && p < c + 1.0) return x;
-  while (std::fma(x, n, -(c + 1.0)) >= 0.0) x = std::nextafter(x, 0.0);
-  while (std::fma(x, n, -c) < 0.0) x = std::nextafter(x, 1.0);
-  return x;
-}
 
 /// n with n^dim = count (dim ≥ 1), or an error naming `what`; in integers, by
 /// bisection on n with products that cannot overflow.
