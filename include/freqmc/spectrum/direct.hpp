@@ -60,11 +60,11 @@ using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 
 /// res (rows × cols, column-major, leading dimension rows) = lhs · rhsᵀ, with lhs (rows ×
 /// depth) and rhs (cols × depth) row-major, of outer strides `lhs_stride` and
-/// `rhs_stride`: Eigen's GEMM kernel
-/// on one thread, always. Eigen's product operator would split the product over
-/// omp_get_max_threads() (or Eigen::setNbThreads()) threads when it is not inside an
-/// active parallel region, and block the depth differently for each count; the sums
-/// would then change their order, and their bits, with the caller's thread settings.
+/// `rhs_stride`: Eigen's GEMM kernel on one thread, always. Eigen's product operator
+/// would split the product over omp_get_max_threads() (or Eigen::setNbThreads())
+/// threads when it is not inside an active parallel region, and block the depth
+/// differently for each count; the sums would then change their order, and their bits,
+/// with the caller's thread settings.
 inline void serial_product_transposed(Eigen::Index rows, Eigen::Index cols, Eigen::Index depth, const double* lhs,
                                       Eigen::Index lhs_stride, const double* rhs, Eigen::Index rhs_stride,
                                       double* res) {

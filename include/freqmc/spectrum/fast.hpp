@@ -155,9 +155,9 @@ struct SortedPoints {
 /// Leftmost tap l = ⌈p − W/2⌉ of a point at grid position t = p + e (p = fl(x·n),
 /// e = fma(x, n, −p) exact), and its in-cell offset s = l + W/2 − t ∈ [0, 1] (or half an
 /// ulp of p beyond an end when t is that close to a tap's edge: the kernel's polynomials
-/// hold there). The bucket sort and the spreading both call this, and p is
-/// the rounded product in both (core/cell.hpp): a tap fused into an FMA in one place
-/// and not in the other put points one row outside their slab.
+/// hold there). The bucket sort and the spreading both call this, and p is the rounded
+/// product in both (core/cell.hpp): a tap fused into an FMA in one place and not in the
+/// other put points one row outside their slab.
 struct Tap {
   std::int64_t left;
   double offset;
