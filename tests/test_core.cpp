@@ -4,7 +4,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
 #include <limits>
 #include <vector>
 
@@ -261,4 +266,53 @@ TEST_CASE("traits detect each integrand capability", "[concepts]") {
   STATIC_REQUIRE(IntegrandWithSpectrum<Complete>);
   STATIC_REQUIRE(!IntegrandWithSpectrum<Bare>);
 #endif
+}
+
+TEST_CASE("error messages write doubles in the fewest digits that read back exactly", "[error]") {
+  auto message = [](auto... parts) {
+    try {
+      detail::fail(parts...);
+    } catch (const freqmc::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // Shortest round-trip forms (as Python's repr gives them): 15 digits or fewer where
+  // they suffice, 16 or 17 where they do not.
+  CHECK(message("tolerance ", 1e-12) == "freqmc: tolerance 1e-12");
+  CHECK(message(0.1, " ", 1.0 / 3.0) == "freqmc: 0.1 0.3333333333333333");
+  CHECK(message(0.1 + 0.2) == "freqmc: 0.30000000000000004");
+  CHECK(message(-0.0, " ", 1.7976931348623157e308) == "freqmc: -0 1.7976931348623157e+308");
+  CHECK(message(std::numeric_limits<double>::quiet_NaN(), " ", -std::numeric_limits<double>::infinity()) == "freqmc: nan -inf");
+  CHECK(message(std::int64_t{-9007199254740993}, " ", std::size_t{18446744073709551615u}) ==
+        "freqmc: -9007199254740993 18446744073709551615");
+  CHECK(message(detail::text<2>(Point<2>(0.1, 2.0 / 3.0))) == "freqmc: (0.1, 0.6666666666666666)");
+  // Any double, normal or subnormal: the text reads back as the same double, and with
+  // more than 15 digits only when one digit fewer would not.
+  const RandomStream s(31, 0, 0);
+  for (std::uint64_t i = 0; i < 2000; ++i) {
+    std::uint64_t bits = s.bits(i);
+    if (i % 4 == 0) bits &= 0x800FFFFFFFFFFFFFull;  // subnormal
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    if (!std::isfinite(v)) continue;
+    const std::string text = message(v).substr(8);  // after "freqmc: "
+    INFO(text);
+    CHECK(std::strtod(text.c_str(), nullptr) == v);
+    const std::size_t e = text.find('e');
+    std::size_t digits = 0;  // significant: from the first nonzero digit on
+    for (std::size_t c = 0; c < (e == std::string::npos ? text.size() : e); ++c)
+      if (std::isdigit(static_cast<unsigned char>(text[c])) && (digits > 0 || text[c] != '0')) ++digits;
+    CHECK(digits <= 17);
+    if (digits > 15) {
+      char fewer[400];
+      std::snprintf(fewer, sizeof fewer, "%.*g", static_cast<int>(digits) - 1, v);
+      CHECK(std::strtod(fewer, nullptr) != v);
+    }
+  }
+  try {
+    detail::fail("inner ", 0.25);
+  } catch (const freqmc::invalid_argument& e) {
+    CHECK_THROWS_WITH(detail::rethrow_with(e, "outer ", 7), "freqmc: outer 7: inner 0.25");
+  }
 }

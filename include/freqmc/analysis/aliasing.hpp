@@ -32,15 +32,6 @@
 namespace freqmc {
 namespace detail {
 
-/// Throws `e` again with `context` (the realization, the cell…) in front of its message.
-template <class... Parts>
-[[noreturn]] void rethrow_with(const invalid_argument& e, const Parts&... context) {
-  std::string message = e.what();
-  const std::string prefix = "freqmc: ";
-  if (message.compare(0, prefix.size(), prefix) == 0) message.erase(0, prefix.size());
-  fail(context..., ": ", message);
-}
-
 /// Σ_i |w_i| (compensated; finite: patterns refuse weights whose Σ|w_i| overflows).
 template <class View>
 double weight_mass(const View& view) {

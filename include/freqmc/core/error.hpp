@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cassert>
+#include <locale>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -18,26 +19,67 @@ class invalid_argument : public std::invalid_argument {
 
 namespace detail {
 
+/// A part of a message; a double as the fewest significant digits (15, 16 or 17) that
+/// read back as the same double: 1e-12, not 9.9999999999999998e-13. Other numbers keep
+/// the stream's precision, 17 digits in fail().
+template <class Part>
+void write_part(std::ostream& os, const Part& part) {
+  os << part;
+}
+inline void write_part(std::ostream& os, double v) {
+  for (int digits = 15; digits < 17; ++digits) {
+    std::ostringstream shorter;
+    shorter.imbue(std::locale::classic());
+    shorter.precision(digits);
+    shorter << v;
+    std::istringstream back(shorter.str());
+    back.imbue(std::locale::classic());
+    double read = 0.0;
+    if (back >> read && read == v) {
+      os << shorter.str();
+      return;
+    }
+  }
+  std::ostringstream exact;
+  exact.imbue(std::locale::classic());
+  exact.precision(17);
+  exact << v;
+  os << exact.str();
+}
+
 /// A vector v written as (v_0, …, v_{Dim−1}) in a message (see detail::text).
 template <class Vector, int Dim>
 struct ComponentsText {
   const Vector& v;
   friend std::ostream& operator<<(std::ostream& os, const ComponentsText& t) {
     os << '(';
-    for (int j = 0; j < Dim; ++j) os << (j == 0 ? "" : ", ") << t.v[j];
+    for (int j = 0; j < Dim; ++j) {
+      if (j > 0) os << ", ";
+      write_part(os, t.v[j]);
+    }
     return os << ')';
   }
 };
 
-/// Builds a message from its parts (numbers printed with 17 significant digits)
-/// and throws freqmc::invalid_argument.
+/// Builds a message from its parts (doubles in the fewest digits that are exact) and
+/// throws freqmc::invalid_argument.
 template <class... Parts>
 [[noreturn]] void fail(const Parts&... parts) {
   std::ostringstream os;
+  os.imbue(std::locale::classic());
   os.precision(17);
   os << "freqmc: ";
-  (os << ... << parts);
+  (write_part(os, parts), ...);
   throw invalid_argument(os.str());
+}
+
+/// Throws `e` again with `context` (the realization, the cell…) in front of its message.
+template <class... Parts>
+[[noreturn]] void rethrow_with(const invalid_argument& e, const Parts&... context) {
+  std::string message = e.what();
+  const std::string prefix = "freqmc: ";
+  if (message.compare(0, prefix.size(), prefix) == 0) message.erase(0, prefix.size());
+  fail(context..., ": ", message);
 }
 
 }  // namespace detail

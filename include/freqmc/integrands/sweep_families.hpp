@@ -341,9 +341,7 @@ struct RandomGaussian {
       extreme(1, 1) = sigma_max * sigma_max;
       (void)Gaussian<2>(Point<2>(0.0, 0.0), extreme);
     } catch (const invalid_argument& e) {
-      const std::string why = e.what(), prefix = "freqmc: ";
-      detail::fail("random Gaussian scales [", sigma_min, ", ", sigma_max, "]: ",
-                   why.compare(0, prefix.size(), prefix) == 0 ? why.substr(prefix.size()) : why);
+      detail::rethrow_with(e, "random Gaussian scales [", sigma_min, ", ", sigma_max, "]");
     }
     const RandomStream s = detail::family_stream("random Gaussian", seed, index, detail::kGaussianTag);
     double sine, cosine;
