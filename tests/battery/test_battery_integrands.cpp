@@ -309,7 +309,7 @@ TEST_CASE("integrand battery: periodized Gaussians", "[battery][integrands]") {
 TEST_CASE("integrand battery: boxes, steps and disks", "[battery][integrands]") {
   battery::Run run("integrands/step_disk");
   run.refuses("box a = NaN", [] { (void)Box(kNaN, 0.5); }, {"box start a = nan"});
-  run.refuses("box a = -0.1", [] { (void)Box(-0.1, 0.5); }, {"a = -0.10000000000000001"});
+  run.refuses("box a = -0.1", [] { (void)Box(-0.1, 0.5); }, {"a = -0.1 "});
   run.refuses("box a = 1", [] { (void)Box(1.0, 0.5); }, {"a = 1"});
   run.refuses("box b = 1.5", [] { (void)Box(0.2, 1.5); }, {"b = 1.5"});
   run.refuses("box b = NaN", [] { (void)Box(0.2, kNaN); }, {"b = nan"});
@@ -477,7 +477,7 @@ TEST_CASE("integrand battery: callables and sampled integrands", "[battery][inte
   const auto s = integrands::sampled<1>([](const Point<1>& x) { return x[0] > 0.95 ? kNaN : std::cos(2 * M_PI * x[0]); }, 3, 8);
   run.refuses("sampled coefficient beyond the band", [&] { (void)s.coefficient({4}); }, {"(4)", "K = 3"});
   run.refuses("sampled coefficient at INT64_MIN", [&] { (void)s.coefficient({kMin}); }, {"9223372036854775808"});
-  run.refuses("sampled value NaN off the samples", [&] { (void)s(Point<1>(0.97)); }, {"nan", "(0.96999999999999997)"});
+  run.refuses("sampled value NaN off the samples", [&] { (void)s(Point<1>(0.97)); }, {"nan", "(0.97)"});
 
   run.holds("sampled cos 2πx: f̂(±1) = 1/2, aliasing ≈ 0", [&] {
     const auto c = integrands::sampled<1>(cosine, 3);

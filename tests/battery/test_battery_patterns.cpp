@@ -725,10 +725,10 @@ TEST_CASE("battery patterns: blue noise parameters that would not end", "[batter
   });
   run.refuses("PoissonDisk radius 1e-7: the grid would exceed 2^32 cells", [] { PD2::with_radius(1e-7).maximal(); },
               {"Poisson-disk radius", "2^32"});
-  run.refuses("PoissonDisk radius 5e-324", [] { PD2::with_radius(5e-324).maximal(); }, {"radius 4.9406564584124654e-324"});
+  run.refuses("PoissonDisk radius 5e-324", [] { PD2::with_radius(5e-324).maximal(); }, {"radius 4.9406564584"});
   run.refuses("PoissonDisk<3> radius 1e-4: 3-D grid past 2^32 cells", [] { patterns::PoissonDisk<3>::with_radius(1e-4).maximal(); },
               {"radius 0.0001"});
-  run.refuses("PoissonDisk radius 0.5000001", [] { PD2::with_radius(0.5000001); }, {"0.50000009999999995", "1/2"});
+  run.refuses("PoissonDisk radius 0.5000001", [] { PD2::with_radius(0.5000001); }, {"radius 0.5000001 ", "1/2"});
   run.refuses("PoissonDisk radius inf", [] { PD2::with_radius(kInf); }, {"inf"});
   run.refuses("PoissonDisk radius NaN (set directly)", [] {
     PD2 g{};
