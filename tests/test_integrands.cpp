@@ -167,6 +167,53 @@ TEST_CASE("periodized Gaussians: value, coefficients, integral and a rigorous ta
   CHECK_THROWS_AS(integrands::Gaussian<2>(Point<2>(0.5, 0.5), indefinite), freqmc::invalid_argument);
 }
 
+TEST_CASE("2-D eigenvalues and Cholesky factors in closed form agree with Eigen's solvers", "[gaussian]") {
+  // Against Eigen's SelfAdjointEigenSolver and LLT (a few ulps of ‖Σ‖ each) on random
+  // symmetric positive-definite matrices and ill-conditioned ones (condition up to 1e12):
+  // λ_max within 8u·λ_max, λ_min within 8u·λ_max + (Eigen's own) 8u·‖Σ‖, the inverse within
+  // 8u·cond·‖Σ⁻¹‖, the Cholesky diagonal within 8u·cond·‖Σ‖^½. Relative to itself, the
+  // closed form's λ_min is checked by λ_min·λ_max = det within 8u, det = ad − b² from
+  // long-double error-free products (each product's remainder is exact in 64 bits: the
+  // reference errs by 2^-64 relative, whatever the cancellation).
+  const double u = 0x1.0p-53;
+  const RandomStream s(77, 0, 0);
+  for (std::uint64_t t = 0; t < 2000; ++t) {
+    const double angle = s.uniform(3 * t), big = std::exp2(40.0 * s.uniform(3 * t + 1) - 20.0);
+    const double ratio = std::exp2(-40.0 * s.uniform(3 * t + 2));  // λ_min/λ_max ∈ [1e-12, 1]
+    const double c = std::cos(angle), sn = std::sin(angle);
+    Eigen::Matrix2d m;
+    m << big * (c * c + ratio * sn * sn), big * (1.0 - ratio) * c * sn, big * (1.0 - ratio) * c * sn,
+        big * (sn * sn + ratio * c * c);
+    const auto range = detail::symmetric_eigenvalue_range<2>(m);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(m, Eigen::EigenvaluesOnly);
+    const double norm = m.cwiseAbs().maxCoeff() * 2.0;
+    INFO("t = " << t << ", λ = " << range[0] << ", " << range[1]);
+    CHECK(std::abs(range[1] - eigen.eigenvalues().maxCoeff()) <= 8 * u * range[1]);
+    CHECK(std::abs(range[0] - eigen.eigenvalues().minCoeff()) <= 8 * u * (range[1] + norm));
+    const long double ad = static_cast<long double>(m(0, 0)) * m(1, 1), bb = static_cast<long double>(m(1, 0)) * m(1, 0);
+    const long double ad_rest = std::fma(static_cast<long double>(m(0, 0)), static_cast<long double>(m(1, 1)), -ad);
+    const long double bb_rest = std::fma(static_cast<long double>(m(1, 0)), static_cast<long double>(m(1, 0)), -bb);
+    const long double det = (ad - bb) + (ad_rest - bb_rest);
+    CHECK(std::abs(static_cast<long double>(range[0]) * range[1] - det) <= 8 * u * std::abs(det) + 1e-300L);
+    const detail::CholeskyFactor<2> chol(m);
+    const Eigen::LLT<Eigen::Matrix2d> llt(m);
+    REQUIRE(chol.positive_definite == (llt.info() == Eigen::Success));
+    if (!chol.positive_definite) continue;
+    const Eigen::Matrix2d inverse = llt.solve(Eigen::Matrix2d::Identity());
+    const double cond = range[1] / range[0];
+    CHECK((chol.inverse - inverse).cwiseAbs().maxCoeff() <= 8 * u * cond * inverse.cwiseAbs().maxCoeff());
+    for (int j = 0; j < 2; ++j)
+      CHECK(std::abs(chol.diagonal[static_cast<std::size_t>(j)] - llt.matrixLLT()(j, j)) <=
+            8 * u * cond * std::sqrt(norm));
+  }
+  // Not positive definite: a zero, a negative and an indefinite matrix.
+  for (const Eigen::Matrix2d& m : {Eigen::Matrix2d(Eigen::Matrix2d::Zero()), Eigen::Matrix2d(-Eigen::Matrix2d::Identity()),
+                                   Eigen::Matrix2d((Eigen::Matrix2d() << 1.0, 2.0, 2.0, 1.0).finished())}) {
+    CHECK_FALSE(detail::CholeskyFactor<2>(m).positive_definite);
+    CHECK(detail::symmetric_eigenvalue_range<2>(m)[0] <= 0.0);
+  }
+}
+
 TEST_CASE("boxes and steps: exact coefficients, f at the jumps, no tail bound", "[step]") {
   const integrands::Box box(0.8, 0.15);  // wraps through 0
   CHECK(box.integral() == Approx(0.35).epsilon(1e-15));

@@ -642,7 +642,7 @@ TEST_CASE("battery analysis: second-moment models and predicted_variance", "[bat
   run.refuses("LatinHypercubeMoments<2>{0}", [&] { LatinHypercubeMoments<2>{0}; }, {"points N", "= 0"});
   run.refuses("LatinHypercubeMoments<1>{-1}", [&] { LatinHypercubeMoments<1>{-1}; }, {"-1"});
   run.refuses("PoissonMoments<2>{0}", [&] { PoissonMoments<2>{0}; }, {"N = 0"});
-  run.refuses("ShiftedMoments over zero strata", [&] { ShiftedMoments<JitteredMoments<1>>{{0}}; }, {"strata"});
+  run.refuses("ShiftedMoments over zero strata", [&] { (void)ShiftedMoments<JitteredMoments<1>>{{0}}; }, {"strata"});
   run.refuses("FixedPatternMoments: mean outside its grid", [&] {
     FixedPatternMoments<1>(patterns::regular<1>(4), g4).mean({5});
   }, {"K = 4", "(5)"});

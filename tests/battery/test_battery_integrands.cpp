@@ -198,8 +198,9 @@ TEST_CASE("integrand battery: periodized Gaussians", "[battery][integrands]") {
   run.refuses("covariance with inf", [&] { (void)G2(c2, matrix(1.0, kInf, kInf, 1.0)); }, {"entry (0, 1)", "inf"});
   run.refuses("asymmetric covariance", [&] { (void)G2(c2, matrix(1.0, 0.5, 0.25, 1.0)); }, {"symmetric", "0.5", "0.25"});
   run.refuses("zero covariance", [&] { (void)G2(c2, Eigen::Matrix2d::Zero()); }, {"zero"});
+  // [[1, 2], [2, 1]] has the eigenvalues 3 and -1 exactly (1 ± 2).
   run.refuses("indefinite covariance", [&] { (void)G2(c2, matrix(1.0, 2.0, 2.0, 1.0)); },
-              {"positive definite", "least eigenvalue is -0.99999"});
+              {"positive definite", "least eigenvalue is -1"});
   run.refuses("singular covariance", [&] { (void)G2(c2, matrix(1.0, 1.0, 1.0, 1.0)); }, {"covariance"});
   run.refuses("3-D σ = 1e-120: integral underflows", [] { (void)G3::isotropic(Point<3>(0.5, 0.5, 0.5), 1e-120); },
               {"integral", "normal double"});

@@ -302,7 +302,9 @@ TEST_CASE("battery patterns: sizes N = 0, N = 1 and past every limit", "[battery
 TEST_CASE("battery patterns: counts a structure needs", "[battery]") {
   battery::Run run("patterns/counts");
   // Perfect powers, computed in integers: 1000 = 10^3 although pow(1000, 1/3) < 10.
-  for (const auto& [N, n] : std::vector<std::pair<std::size_t, std::uint64_t>>{{1000, 10}, {1331, 11}, {1000000, 100}}) {
+  for (const auto& count : std::vector<std::pair<std::size_t, std::uint64_t>>{{1000, 10}, {1331, 11}, {1000000, 100}}) {
+    const std::size_t N = count.first;
+    const std::uint64_t n = count.second;
     run.holds("Jittered<3> N = " + std::to_string(N) + " = n^3 has one point per cell",
               [&] { return one_per_cell(patterns::Jittered<3>{7}(N), n); });
   }
@@ -430,8 +432,10 @@ TEST_CASE("battery patterns: randomizations, seeds and realizations at their ext
     patterns::Importance<patterns::LinearDensity>{patterns::LinearDensity(0.2), static_cast<patterns::ImportanceWeights>(7)}(4);
   }, {"form", "7"});
   // Each randomization of Sobol' keeps every aligned block of 2^m points a (0, m, 2)-net.
-  for (const auto& [name, r] : std::vector<std::pair<const char*, SR>>{
+  for (const auto& randomization : std::vector<std::pair<const char*, SR>>{
            {"none", SR::none}, {"digital_shift", SR::digital_shift}, {"owen", SR::owen}, {"owen_fast", SR::owen_fast}}) {
+    const char* const name = randomization.first;
+    const SR r = randomization.second;  // a variable, not a binding: lambdas capture it (C++17)
     for (const std::uint64_t seed : {std::uint64_t{0}, kU64Max}) {
       run.holds(std::string("Sobol ") + name + ", seed " + std::to_string(seed) + ", last realization: nets", [&] {
         const auto p = patterns::Sobol<2>{seed, r}(2048, kLastRealization);
@@ -440,8 +444,10 @@ TEST_CASE("battery patterns: randomizations, seeds and realizations at their ext
     }
   }
   // Halton in bases 2 and 3: the first 2^a 3^b points fill every box 2^-a × 3^-b once.
-  for (const auto& [name, r] : std::vector<std::pair<const char*, HR>>{
+  for (const auto& randomization : std::vector<std::pair<const char*, HR>>{
            {"none", HR::none}, {"permutation", HR::permutation}, {"owen", HR::owen}}) {
+    const char* const name = randomization.first;
+    const HR r = randomization.second;
     run.holds(std::string("Halton ") + name + ", seed UINT64_MAX: 72 points fill the 8 × 9 boxes", [&] {
       const auto p = patterns::Halton<2>{kU64Max, r}(72, kLastRealization);
       std::vector<char> seen(72, 0);

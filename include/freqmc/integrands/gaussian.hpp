@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -22,6 +23,65 @@
 #include "freqmc/integrands/detail.hpp"
 
 namespace freqmc {
+namespace detail {
+
+/// The least and the largest eigenvalue of a symmetric matrix (its lower triangle). In
+/// one and two dimensions in closed form, each to a few ulps of itself:
+/// λ_max = m + √(h² + b²) (m, h the half sum and half difference of the diagonal) has
+/// no cancellation, and λ_min = det/λ_max with det = ad − b² from an fma and the exact
+/// rounding error of b² (no cancellation either). In three dimensions and more, Eigen's
+/// solver (to a few ulps of the matrix norm): it is kept out of the 2-D Gaussian that
+/// every sweep family builds, whose instantiation would otherwise cost every program
+/// including freqmc.hpp seconds of compile time.
+template <int Dim>
+std::array<double, 2> symmetric_eigenvalue_range(const Eigen::Matrix<double, Dim, Dim>& m) {
+  if constexpr (Dim == 1) {
+    return {m(0, 0), m(0, 0)};
+  } else if constexpr (Dim == 2) {
+    const double a = m(0, 0), d = m(1, 1), b = m(1, 0);
+    const double largest = 0.5 * (a + d) + std::hypot(0.5 * (a - d), b);
+    const double square = b * b, square_error = std::fma(b, b, -square);
+    const double det = std::fma(a, d, -square) - square_error;
+    return {largest > 0.0 ? det / largest : std::min(a, d), largest};
+  } else {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Dim, Dim>> eigen(m, Eigen::EigenvaluesOnly);
+    return {eigen.eigenvalues().minCoeff(), eigen.eigenvalues().maxCoeff()};
+  }
+}
+
+/// Cholesky factor Σ = LLᵀ of a symmetric matrix: whether it exists (Σ positive
+/// definite), the diagonal of L and Σ⁻¹. In one and two dimensions in closed form
+/// (L_00 = √a, L_11 = √(det/a), Σ⁻¹ = [d, −b; −b, a]/det, det as above), beyond by
+/// Eigen's LLT; kept out of the 2-D Gaussian for the same reason.
+template <int Dim>
+struct CholeskyFactor {
+  bool positive_definite = false;
+  std::array<double, Dim> diagonal{};
+  Eigen::Matrix<double, Dim, Dim> inverse;
+
+  explicit CholeskyFactor(const Eigen::Matrix<double, Dim, Dim>& m) {
+    if constexpr (Dim == 1) {
+      positive_definite = m(0, 0) > 0.0;
+      diagonal[0] = std::sqrt(m(0, 0));
+      inverse(0, 0) = 1.0 / m(0, 0);
+    } else if constexpr (Dim == 2) {
+      const double a = m(0, 0), d = m(1, 1), b = m(1, 0);
+      const double square = b * b, square_error = std::fma(b, b, -square);
+      const double det = std::fma(a, d, -square) - square_error;
+      positive_definite = a > 0.0 && det > 0.0;
+      diagonal = {std::sqrt(a), std::sqrt(det / a)};
+      inverse << d / det, -b / det, -b / det, a / det;
+    } else {
+      const Eigen::LLT<Eigen::Matrix<double, Dim, Dim>> llt(m);
+      positive_definite = llt.info() == Eigen::Success;
+      for (int j = 0; j < Dim; ++j) diagonal[static_cast<std::size_t>(j)] = llt.matrixLLT()(j, j);
+      inverse = llt.solve(Eigen::Matrix<double, Dim, Dim>::Identity());
+    }
+  }
+};
+
+}  // namespace detail
+
 namespace integrands {
 
 template <int Dim>
@@ -65,10 +125,10 @@ class Gaussian {
     e -= e & 1;  // even, so that √(2^{e·Dim}) = 2^{e·Dim/2} is exact
     scale_exponent_ = e;
     scaled_ = covariance * std::ldexp(1.0, -e);  // entries of magnitude below 2
-    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(scaled_, Eigen::EigenvaluesOnly);
-    const double lmin = std::ldexp(eigen.eigenvalues().minCoeff(), e), lmax = std::ldexp(eigen.eigenvalues().maxCoeff(), e);
-    const Eigen::LLT<Matrix> cholesky(scaled_);
-    if (!(lmin > 0.0) || cholesky.info() != Eigen::Success)
+    const std::array<double, 2> range = detail::symmetric_eigenvalue_range<Dim>(scaled_);
+    const double lmin = std::ldexp(range[0], e), lmax = std::ldexp(range[1], e);
+    const detail::CholeskyFactor<Dim> cholesky(scaled_);
+    if (!(lmin > 0.0) || !cholesky.positive_definite)
       detail::fail("a Gaussian's covariance must be positive definite; its least eigenvalue is ", lmin);
     // Evaluate by images or by the Fourier series, whichever needs fewer terms
     // for 10^-17 of the peak: images |n_j| ≤ 1 + √(80 λ_max), modes |k_j| ≤ √(41/(2π² λ_min)).
@@ -82,14 +142,14 @@ class Gaussian {
                    " Fourier modes) per value, more than 2^20: it is too anisotropic to evaluate");
     by_images_ = image_terms <= mode_terms;
     reach_ = static_cast<int>(by_images_ ? images : modes);
-    precision_ = cholesky.solve(Matrix::Identity()) * std::ldexp(1.0, -e);
+    precision_ = cholesky.inverse * std::ldexp(1.0, -e);
     if (!precision_.allFinite())
       detail::fail("a Gaussian's covariance has least eigenvalue ", lmin, ": its inverse overflows a double");
     double mantissa = std::pow(2.0 * detail::pi, 0.5 * Dim);
     long exponent = static_cast<long>(e / 2) * Dim;
     for (int j = 0; j < Dim; ++j) {
       int ej = 0, em = 0;
-      mantissa *= std::frexp(cholesky.matrixLLT()(j, j), &ej);
+      mantissa *= std::frexp(cholesky.diagonal[static_cast<std::size_t>(j)], &ej);
       mantissa = std::frexp(mantissa, &em);
       exponent += ej + em;
     }

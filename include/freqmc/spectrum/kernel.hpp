@@ -149,7 +149,10 @@ struct KernelPolynomials {
   std::vector<double> coefficients;  // (degree + 1) × lanes
 
   KernelPolynomials() = default;
-  KernelPolynomials(const SpreadKernel& kernel, int lanes_, int degree_)
+  /// (A template, so that the long-double LU is compiled only where a plan is made, not
+  /// in every program that includes this header.)
+  template <class Kernel>
+  KernelPolynomials(const Kernel& kernel, int lanes_, int degree_)
       : width(kernel.width), lanes(lanes_), degree(degree_), coefficients(static_cast<std::size_t>((degree_ + 1) * lanes_), 0.0) {
     // Interpolation at Chebyshev points of [0, 1], solved in long double.
     const int m = degree + 1;
