@@ -7,13 +7,15 @@ set(FREQMC_TESTS
   test_patterns
   test_integrands
   test_spectrum_direct
-  test_aliasing)
-# The renderer samplers (patterns/) and the per-pixel query API (samplers/).
-foreach(name test_sobol test_halton_lattice test_multi_jittered test_blue_noise test_pixel_samplers test_sweep_families)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp")
-    list(APPEND FREQMC_TESTS ${name})
-  endif()
-endforeach()
+  test_aliasing
+  # The renderer samplers (patterns/) and the per-pixel query API (samplers/).
+  test_sobol
+  test_halton_lattice
+  test_multi_jittered
+  test_blue_noise
+  test_pixel_samplers
+  test_sweep_families
+  test_digests)
 # The FFT-based parts, when FFTW3 was found.
 if(TARGET freqmc::fftw)
   list(APPEND FREQMC_TESTS test_fftw test_spectrum_fast test_power_variance test_convergence)
