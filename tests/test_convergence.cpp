@@ -192,5 +192,12 @@ TEST_CASE("known rates come out of short sweeps", "[convergence][rates]") {
   CHECK(poisson.contains(1.0));
   CHECK(jitter.contains(2.0));
   CHECK(jitter1.contains(3.0));
-  CHECK(poisson.alpha_error < 0.1);
+  // The interval is as narrow as 256 realizations allow. Each variance estimate has
+  // relative SD σ = √(2/255) = 0.0886 (Gaussian errors: the mean of N ≥ 64 values), so
+  // the slope over ln N = ln 64 … ln 4096 (Σ(x − x̄)² = 5·ln²4 = 9.61) has SD
+  // σ/√9.61 = 0.0286, and the 99 % half-width is 2.576·0.0286 = 0.074, widened by
+  // √(χ²/dof) when the points scatter more than their errors say. χ² with 2 degrees of
+  // freedom exceeds 13.8 (χ²/dof > 6.9) with probability 10⁻³: so the half-width stays
+  // below 0.074·√6.9 = 0.194 but for a chance of 10⁻³.
+  CHECK(poisson.alpha_error < 0.194);
 }

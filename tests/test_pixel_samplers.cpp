@@ -395,17 +395,10 @@ TEST_CASE("a pixel's Sobol samples have a low-power zone and independent ones do
 
 TEST_CASE("samplers refuse settings they cannot honour", "[samplers]") {
   CHECK_THROWS_WITH(StratifiedSampler(0), Catch::Matchers::Contains("strata per axis"));
-  // Out of range queries are errors, never a hang or another pixel's samples: sample
-  // n² of a stratified sampler (its permutation's cycle may never return below n²),
-  // sample spp of a z-order pixel, past a PMJ02 table, past a sequence's dimensions.
-  for (std::uint32_t index : {9u, 12u, 1000u})
-    CHECK_THROWS_WITH(StratifiedSampler(3, 42).value(Pixel::at(1, 0), index, 0), Catch::Matchers::Contains("samples per pixel"));
-  CHECK_THROWS_AS(ZOrder<SobolSampler>(SobolSampler(1), 16).value(Pixel::at(3, 3), 16, 0), invalid_argument);
-  CHECK_THROWS_AS(Pmj02Sampler(1, Decorrelation::scramble, 4).value(Pixel::at(3, 3), 16, 0), invalid_argument);
-  CHECK_THROWS_WITH((BasicSobolSampler<patterns::SobolRandomization::none>().value(Pixel{}, 3, 1024)),
-                    Catch::Matchers::Contains("1024 dimensions"));
-  CHECK_THROWS_AS(HaltonSampler(1).value(Pixel{}, 3, 1024), invalid_argument);
-  CHECK_THROWS_AS(LatticeSampler(1).value(Pixel{}, 3, 3600), invalid_argument);
+  // Out-of-range queries (sample n² of a stratified sampler, sample spp of a z-order
+  // pixel, past a PMJ02 table, past a sequence's dimensions) are value()'s
+  // preconditions, FREQMC_ASSERTs: test_pixel_assert.cpp and the sampler battery route
+  // them to a throwing handler and see each one caught.
   CHECK_THROWS_WITH(ZOrder<SobolSampler>(SobolSampler(0, Decorrelation::shared), 16), Catch::Matchers::Contains("scramble"));
   CHECK_THROWS_WITH(ZOrder<SobolSampler>(SobolSampler(0), 12), Catch::Matchers::Contains("power of two"));
   CHECK_THROWS_WITH(HaltonSampler(0, Decorrelation::scramble, HaltonSampler::Randomization::none),

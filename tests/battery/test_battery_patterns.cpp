@@ -22,6 +22,9 @@
 #include <freqmc/patterns/randomize.hpp>
 #include <freqmc/patterns/regular.hpp>
 #include <freqmc/patterns/sobol.hpp>
+#include <freqmc/samplers/halton_lattice.hpp>
+#include <freqmc/samplers/sobol.hpp>
+#include <freqmc/samplers/stratified.hpp>
 
 #include "battery/battery.hpp"
 
@@ -30,6 +33,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 using namespace freqmc;
@@ -459,16 +463,37 @@ TEST_CASE("battery patterns: randomizations, seeds and realizations at their ext
       return true;
     });
   }
-  // Realizations past what a stream names are refused where they are used …
+  // The generators keyed by the seeding function take any 64-bit realization: it is a
+  // pixel key of their sampler (sequences/seeding.hpp). Realizations 2^48 and
+  // UINT64_MAX give that pixel's samples, value() by value(), and differ from
+  // realization 0.
   const std::uint64_t past = kLastRealization + 1;
-  run.refuses("Poisson realization 2^48", [&] { patterns::Poisson<2>{}(4, past); }, {"realization 281474976710656"});
+  for (const std::uint64_t r : {past, kU64Max}) {
+    const samplers::Pixel pixel = samplers::Pixel::from_key(r);
+    const auto is_pixel = [&](const auto& generator, const auto& sampler, std::size_t N) {
+      const auto p = generator(N, r), p0 = generator(N, 0);
+      bool same = true, moved = false;
+      for (std::size_t i = 0; i < N; ++i)
+        for (int j = 0; j < 2; ++j) {
+          same = same && p.coordinate(j, i) == sampler.value(pixel, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+          moved = moved || p.coordinate(j, i) != p0.coordinate(j, i);
+        }
+      return same && moved;
+    };
+    const std::string at = r == past ? " realization 2^48" : " realization UINT64_MAX";
+    run.holds("Poisson" + at + " is pixel key r of IndependentSampler",
+              [&] { return is_pixel(patterns::Poisson<2>{}, samplers::IndependentSampler(), 64); });
+    run.holds("Sobol owen_fast" + at + " is pixel key r of SobolSampler",
+              [&] { return is_pixel(patterns::Sobol<2>{}, samplers::SobolSampler(), 64); });
+    run.holds("Halton owen" + at + " is pixel key r of HaltonSampler",
+              [&] { return is_pixel(patterns::Halton<2>{}, samplers::HaltonSampler(), 64); });
+    run.holds("LatticeSequence shifted" + at + " is pixel key r of LatticeSampler",
+              [&] { return is_pixel(patterns::LatticeSequence<2>{0, true}, samplers::LatticeSampler(), 64); });
+  }
+  // Realizations past what a stream names are refused where they are used …
   run.refuses("Jittered realization 2^48", [&] { patterns::Jittered<2>{}(4, past); }, {"realization"});
   run.refuses("LatinHypercube realization UINT64_MAX", [&] { patterns::LatinHypercube<2>{}(4, kU64Max); }, {"realization"});
-  run.refuses("Sobol owen realization 2^48", [&] { patterns::Sobol<2>{}(4, past); }, {"realization"});
-  run.refuses("Halton owen realization 2^48", [&] { patterns::Halton<2>{}(4, past); }, {"realization"});
   run.refuses("Korobov shifted realization 2^48", [&] { patterns::Korobov<2>{0, true}(64, past); }, {"realization"});
-  run.refuses("LatticeSequence shifted realization 2^48", [&] { patterns::LatticeSequence<2>{0, true}(64, past); },
-              {"realization"});
   run.refuses("MultiJittered realization 2^48", [&] { patterns::MultiJittered{}(16, past); }, {"realization"});
   run.refuses("PMJ02 realization 2^48", [&] { patterns::PMJ02{}(16, past); }, {"realization"});
   run.refuses("PoissonDisk realization 2^48", [&] { patterns::PoissonDisk<2>{}(16, past); }, {"realization"});

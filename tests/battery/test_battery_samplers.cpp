@@ -6,6 +6,18 @@
 // holds, dimensions past a table, seeds 0 and UINT64_MAX. A legal extreme is checked by
 // a structural property (values in [0, 1), nets and strata of a pixel's samples, a
 // closed form, determinism), counted with exact floors, independent of the library.
+//
+// value()'s preconditions (an index or a dimension past what a sampler holds) are
+// FREQMC_ASSERTs: this file routes them to a handler that throws freqmc::invalid_argument
+// naming the condition (and FREQMC_NOEXCEPT to nothing), so that every out-of-range
+// query is seen to reach its check.
+[[noreturn]] void battery_precondition_failed(const char* condition);
+#define FREQMC_ASSERT(condition) ((condition) ? static_cast<void>(0) : battery_precondition_failed(#condition))
+#define FREQMC_NOEXCEPT
+#include <freqmc/core/error.hpp>
+
+void battery_precondition_failed(const char* condition) { freqmc::detail::fail("precondition failed: ", condition); }
+
 #include <freqmc/samplers/halton_lattice.hpp>
 #include <freqmc/samplers/pixel.hpp>
 #include <freqmc/samplers/pmj02.hpp>
@@ -33,7 +45,7 @@ constexpr std::uint64_t kU64Max = std::numeric_limits<std::uint64_t>::max();
 constexpr std::uint32_t kU32Max = std::numeric_limits<std::uint32_t>::max();
 const Pixel kCorner = Pixel::at(kU32Max, kU32Max);
 const Decorrelation kBadDecorrelation = static_cast<Decorrelation>(3);
-using SR = patterns::SobolRandomization;
+using SR = freqmc::SobolRandomization;
 
 /// ⌊x·n⌋ exactly (__float128 holds the 53 × 32-bit product).
 std::uint64_t exact_floor(double x, std::uint64_t n) {
@@ -165,36 +177,36 @@ TEST_CASE("battery samplers: constructors with settings they cannot honour", "[b
 
 TEST_CASE("battery samplers: indices and dimensions past what a sampler holds", "[battery]") {
   battery::Run run("samplers/indices");
-  run.refuses("StratifiedSampler(1) sample 1", [] { (void)StratifiedSampler(1).value(kCorner, 1, 0); }, {"sample 1", "1 samples"});
-  run.refuses("StratifiedSampler(7) sample 49", [] { (void)StratifiedSampler(7).value(Pixel{}, 49, 0); }, {"sample 49"});
+  run.refuses("StratifiedSampler(1) sample 1", [] { (void)StratifiedSampler(1).value(kCorner, 1, 0); }, {"precondition", "index < samples_per_pixel()"});
+  run.refuses("StratifiedSampler(7) sample 49", [] { (void)StratifiedSampler(7).value(Pixel{}, 49, 0); }, {"index < samples_per_pixel()"});
   run.refuses("StratifiedSampler(65535) sample 65535²", [] {
     (void)StratifiedSampler(65535).value(Pixel{}, 65535u * 65535u, 0);
-  }, {"sample 4294836225"});
+  }, {"index < samples_per_pixel()"});
   run.holds("StratifiedSampler(65535) sample 65535² − 1 (the last)", [] {
     return stable_unit_value(StratifiedSampler(65535, kU64Max), kCorner, 65535u * 65535u - 1, kU32Max);
   });
   run.refuses("StratifiedSampler(3) sample UINT32_MAX", [] { (void)StratifiedSampler(3).value(Pixel{}, kU32Max, 0); },
-              {"sample 4294967295"});
+              {"index < samples_per_pixel()"});
   run.refuses("Pmj02Sampler(2^4) sample 16", [] { (void)Pmj02Sampler(0, Decorrelation::scramble, 4).value(kCorner, 16, 0); },
-              {"sample 16"});
+              {"index < samples_per_pixel()"});
   run.refuses("Pmj02Sampler(2^16) sample UINT32_MAX", [] { (void)Pmj02Sampler().value(kCorner, kU32Max, 0); },
-              {"sample 4294967295"});
+              {"index < samples_per_pixel()"});
   run.refuses("Pmj02Sampler(2^0) sample 1", [] { (void)Pmj02Sampler(0, Decorrelation::scramble, 0).value(kCorner, 1, 0); },
-              {"sample 1"});
+              {"index < samples_per_pixel()"});
   run.refuses("ZOrder(16) sample 16", [] { (void)ZOrder<SobolSampler>(SobolSampler(1), 16).value(kCorner, 16, 0); },
-              {"sample 16"});
+              {"index < samples_per_pixel()"});
   run.refuses("ZOrder(16) sample UINT32_MAX", [] { (void)ZOrder<SobolSampler>(SobolSampler(1), 16).value(kCorner, kU32Max, 0); },
-              {"sample 4294967295"});
+              {"index < samples_per_pixel()"});
   run.refuses("plain Sobol sampler dimension 1024", [] { (void)BasicSobolSampler<SR::none>().value(kCorner, 0, 1024); },
-              {"1024 dimensions", "dimension 1024"});
+              {"dimension < ", "kSobolDimensions"});
   run.refuses("plain Sobol sampler dimension UINT32_MAX", [] { (void)BasicSobolSampler<SR::none>().value(kCorner, 0, kU32Max); },
-              {"dimension 4294967295"});
-  run.refuses("HaltonSampler dimension 1024", [] { (void)HaltonSampler(1).value(kCorner, 0, 1024); }, {"dimension 1024"});
+              {"dimension < ", "kSobolDimensions"});
+  run.refuses("HaltonSampler dimension 1024", [] { (void)HaltonSampler(1).value(kCorner, 0, 1024); }, {"dimension < detail::kHaltonDimensions"});
   run.refuses("HaltonSampler dimension UINT32_MAX", [] { (void)HaltonSampler(1).value(kCorner, 0, kU32Max); },
-              {"dimension 4294967295"});
-  run.refuses("LatticeSampler dimension 3600", [] { (void)LatticeSampler(1).value(kCorner, 0, 3600); }, {"dimension 3600"});
+              {"dimension < detail::kHaltonDimensions"});
+  run.refuses("LatticeSampler dimension 3600", [] { (void)LatticeSampler(1).value(kCorner, 0, 3600); }, {"dimension < detail::kLatticeSequenceDimensions"});
   run.refuses("LatticeSampler dimension UINT32_MAX", [] { (void)LatticeSampler(1).value(kCorner, 0, kU32Max); },
-              {"dimension 4294967295"});
+              {"dimension < detail::kLatticeSequenceDimensions"});
   // The largest legal indices and dimensions.
   run.holds("plain Sobol sampler: dimension 0 of sample UINT32_MAX is 1 − 2^-32 (van der Corput)", [] {
     return BasicSobolSampler<SR::none>().value(kCorner, kU32Max, 0) == 1.0 - 0x1.0p-32;

@@ -2,12 +2,15 @@
 // freqmc/core/error.hpp — the library's exception and its precondition macro.
 #pragma once
 
-#include <cassert>
+#include <cstdio>
+#include <cstdlib>
 #include <locale>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "freqmc/sequences/config.hpp"
 
 namespace freqmc {
 
@@ -62,7 +65,8 @@ struct ComponentsText {
 };
 
 /// Builds a message from its parts (doubles in the fewest digits that are exact) and
-/// throws freqmc::invalid_argument.
+/// throws freqmc::invalid_argument; built without exceptions (-fno-exceptions), writes
+/// the message to stderr and aborts.
 template <class... Parts>
 [[noreturn]] void fail(const Parts&... parts) {
   std::ostringstream os;
@@ -70,7 +74,19 @@ template <class... Parts>
   os.precision(17);
   os << "freqmc: ";
   (write_part(os, parts), ...);
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
   throw invalid_argument(os.str());
+#else
+  std::fprintf(stderr, "%s\n", os.str().c_str());
+  std::abort();
+#endif
+}
+
+/// Refuses an enumerator outside an enumeration's `count` values (a cast from an integer).
+template <class Enum>
+void check_enum(Enum value, int count, const char* what) {
+  const auto v = static_cast<long long>(value);
+  if (v < 0 || v >= count) fail(what, " = ", v, " is not one of its ", count, " values");
 }
 
 /// Throws `e` again with `context` (the realization, the cell…) in front of its message.
@@ -84,10 +100,3 @@ template <class... Parts>
 
 }  // namespace detail
 }  // namespace freqmc
-
-/// Precondition checks inside hot loops (unchecked indexing, stream indices). Define
-/// FREQMC_ASSERT before including any freqmc header to route them elsewhere, to a
-/// handler that throws or to nothing; the functions that use it are not noexcept.
-#ifndef FREQMC_ASSERT
-#define FREQMC_ASSERT(condition) assert(condition)
-#endif

@@ -2,7 +2,7 @@
 // freqmc/patterns/detail.hpp — small helpers shared by the pattern generators.
 //
 // The pattern generators and samplers take every stratum or cell of a coordinate from
-// stratum_of() and inside_stratum() (core/cell.hpp); counts (exact roots) are computed
+// stratum_of() and inside_stratum() (sequences/cell.hpp); counts (exact roots) are computed
 // in integers.
 #pragma once
 
@@ -10,7 +10,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "freqmc/core/cell.hpp"
+#include "freqmc/sequences/bits.hpp"
+#include "freqmc/sequences/cell.hpp"
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
 #include "freqmc/core/pattern.hpp"
@@ -18,35 +19,6 @@
 
 namespace freqmc {
 namespace detail {
-
-/// Bits of a 64-bit word: set bits, and trailing and leading zeros of w ≠ 0.
-inline int popcount64(std::uint64_t w) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  return __builtin_popcountll(w);
-#else
-  int c = 0;
-  for (; w != 0; w &= w - 1) ++c;
-  return c;
-#endif
-}
-inline int trailing_zeros64(std::uint64_t w) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  return __builtin_ctzll(w);
-#else
-  int c = 0;
-  for (; (w & 1u) == 0; w >>= 1) ++c;
-  return c;
-#endif
-}
-inline int leading_zeros64(std::uint64_t w) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  return __builtin_clzll(w);
-#else
-  int c = 0;
-  for (std::uint64_t top = std::uint64_t{1} << 63; (w & top) == 0; top >>= 1) ++c;
-  return c;
-#endif
-}
 
 /// The largest double below 1.
 inline constexpr double kBelowOne = 1.0 - 0x1.0p-53;
@@ -89,13 +61,6 @@ inline void check_pattern_size(std::size_t N, int dim, std::size_t extra_bytes, 
 inline void check_stream_count(std::size_t N, const char* what) {
   if (static_cast<std::uint64_t>(N) > RandomStream::max_index + 1)
     fail(what, " draws one value of a random stream per point, at most 2^40 of them; N = ", N);
-}
-
-/// Refuses an enumerator outside an enumeration's `count` values (a cast from an integer).
-template <class Enum>
-void check_enum(Enum value, int count, const char* what) {
-  const auto v = static_cast<long long>(value);
-  if (v < 0 || v >= count) fail(what, " = ", v, " is not one of its ", count, " values");
 }
 
 }  // namespace detail

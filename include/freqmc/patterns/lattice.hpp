@@ -39,7 +39,8 @@
 // floating point. Shifts: the fixed-N generators draw Δ_j exactly as CranleyPatterson
 // does (value 0 of stream (seed, r, j) of StreamDomain::shift, x + Δ reduced mod 1), so
 // Korobov<Dim>{seed, true} is CranleyPatterson<Korobov<Dim>>{{}, seed} bit for bit; the
-// sequence adds the stream's 64 bits as a fixed-point shift, exactly.
+// sequence adds a 64-bit fixed-point shift from the seeding function (as the lattice
+// sampler does), exactly.
 //
 // Per-value API (namespace freqmc::detail), constant time, no allocation, thread-safe:
 //   double rank1_lattice_value(std::uint64_t index, std::uint64_t g, std::uint64_t N);
@@ -65,66 +66,11 @@
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/random.hpp"
 #include "freqmc/patterns/detail.hpp"
-#include "freqmc/patterns/lattice_vectors.hpp"
-#include "freqmc/patterns/scramble.hpp"
+#include "freqmc/sequences/lattice.hpp"
+#include "freqmc/sequences/seeding.hpp"
 
 namespace freqmc {
 namespace detail {
-
-/// The largest N of a fixed-N lattice rule: i, g < N ≤ 2^32 keep i·g below 2^64.
-inline constexpr std::uint64_t kMaxLatticePoints = std::uint64_t{1} << 32;
-
-
-/// Coordinate (index·g mod N)/N of a rank-1 lattice of N ≤ 2^32 points, for any index
-/// and g (both reduced mod N first): the exact residue, divided once (correctly rounded).
-inline double rank1_lattice_value(std::uint64_t index, std::uint64_t g, std::uint64_t N) {
-  FREQMC_ASSERT(N >= 1 && N <= kMaxLatticePoints);
-  const std::uint64_t i = index < N ? index : index % N, h = g < N ? g : g % N;
-  return static_cast<double>(i * h % N) / static_cast<double>(N);  // i·h < 2^64
-}
-
-/// The same, shifted on the torus by `shift` ∈ [0, 1): frac(value + shift), computed as
-/// patterns::cranley_patterson does (x + Δ < 2, and x − 1 is exact).
-inline double rank1_lattice_value(std::uint64_t index, std::uint64_t g, std::uint64_t N, double shift) {
-  const double x = rank1_lattice_value(index, g, N) + shift;
-  return x >= 1.0 ? x - 1.0 : x;
-}
-
-/// Component j of a Korobov generating vector, a^j mod N (N ≤ 2^32), by repeated
-/// squaring: O(log j) multiplications.
-inline std::uint64_t korobov_component(std::uint64_t a, std::uint32_t j, std::uint64_t N) {
-  FREQMC_ASSERT(N >= 1 && N <= kMaxLatticePoints);
-  std::uint64_t result = 1 % N, base = a % N;
-  for (; j != 0; j >>= 1) {
-    if (j & 1u) result = result * base % N;
-    base = base * base % N;
-  }
-  return result;
-}
-
-/// The number of dimensions of the lattice sequence (of its generating vector).
-inline constexpr std::uint32_t kLatticeSequenceDimensions = kEmbeddedLatticeDimensions;
-
-/// Coordinate `dimension` < 3600 of point `index` of the extensible lattice sequence,
-/// shifted by the 64-bit fixed-point Δ = shift·2^-64: the top 53 bits of
-/// rev(index)·z_dimension + shift (mod 2^64), times 2^-53. Exact; in [0, 1).
-inline double lattice_sequence_shifted(std::uint64_t index, std::uint32_t dimension, std::uint64_t shift) {
-  FREQMC_ASSERT(dimension < kLatticeSequenceDimensions);
-  const std::uint64_t x = reverse_bits(index) * kEmbeddedLatticeVector[dimension] + shift;
-  return static_cast<double>(x >> 11) * 0x1.0p-53;
-}
-
-/// The unshifted lattice sequence: frac(φ_2(index)·z_dimension), exactly.
-inline double lattice_sequence_value(std::uint64_t index, std::uint32_t dimension) {
-  return lattice_sequence_shifted(index, dimension, 0);
-}
-
-/// The lattice sequence under a random shift keyed by (seed, dimension): Δ is a 64-bit
-/// hash of both (SplitMix64's finalizer, applied twice).
-inline double lattice_sequence_value(std::uint64_t index, std::uint32_t dimension, std::uint64_t seed) {
-  const std::uint64_t shift = mix64(mix64(seed) ^ (dimension + 0x9E3779B97F4A7C15ull));
-  return lattice_sequence_shifted(index, dimension, shift);
-}
 
 /// The Fibonacci numbers around N ≥ 1: the smallest F_m ≥ N (F_1 = F_2 = 1, F_3 = 2, …;
 /// m = 2 for N = 1) and the one before it, F_{m−1} — the Fibonacci lattice's second
@@ -302,8 +248,10 @@ struct RankOneLattice {
 /// Dimensions [first_dimension, first_dimension + Dim) of the extensible lattice
 /// sequence (Cools–Kuo–Nuyens vector, 3600 dimensions), points 0 … N − 1: progressive,
 /// and a rank-1 lattice whenever N is a power of two (the vector is good for
-/// 2^10 ≤ N ≤ 2^20). With random_shift, realization r shifts dimension d by the 64 bits
-/// of stream (seed, r, d) of StreamDomain::shift.
+/// 2^10 ≤ N ≤ 2^20). With random_shift, realization r is keyed by the seeding function
+/// (sequences/seeding.hpp) as pixel key r of LatticeSampler(seed): dimension d is
+/// shifted by the 64-bit hash of (pixel_seed(seed, r), d), so the pattern is samples
+/// 0 … N − 1 of pixel key r of LatticeSampler(seed, Decorrelation::scramble), bit for bit.
 template <int Dim>
 struct LatticeSequence {
   static_assert(Dim >= 1, "freqmc: a lattice sequence needs a positive dimension");
@@ -319,12 +267,13 @@ struct LatticeSequence {
       detail::fail("the lattice sequence has ", detail::kLatticeSequenceDimensions, " dimensions; dimensions ",
                    first_dimension, " … ", std::uint64_t{first_dimension} + Dim - 1, " were asked for");
     detail::check_pattern_size(N, Dim, 0, "a lattice sequence");
+    const std::uint64_t base = detail::pixel_seed(seed, realization);
     PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
     for (int j = 0; j < Dim; ++j) {
       const auto d = static_cast<std::uint32_t>(first_dimension + static_cast<unsigned>(j));
-      const std::uint64_t shift = random_shift ? RandomStream(seed, realization, d, StreamDomain::shift).bits(0) : 0;
       for (std::size_t i = 0; i < N; ++i)
-        points(j, static_cast<Eigen::Index>(i)) = detail::lattice_sequence_shifted(i, d, shift);
+        points(j, static_cast<Eigen::Index>(i)) =
+            random_shift ? detail::lattice_sequence_value(i, d, base) : detail::lattice_sequence_value(i, d);
     }
     return SamplingPattern<Dim>(std::move(points));
   }

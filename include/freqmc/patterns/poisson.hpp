@@ -8,14 +8,17 @@
 #include <cstdint>
 
 #include "freqmc/core/pattern.hpp"
-#include "freqmc/core/random.hpp"
 #include "freqmc/patterns/detail.hpp"
+#include "freqmc/sequences/philox.hpp"
+#include "freqmc/sequences/seeding.hpp"
 
 namespace freqmc {
 namespace patterns {
 
-/// Coordinate j of point i is value i of the stream (seed, realization, j): a
-/// pattern's first M points do not depend on N (the sequence is progressive).
+/// Coordinate j of point i is value i of the stream (pixel_seed(seed, realization), 0, j):
+/// realization r is keyed by the seeding function (sequences/seeding.hpp) as pixel key
+/// r of IndependentSampler(seed), so the pattern is samples 0 … N − 1 of that pixel,
+/// bit for bit. A pattern's first M points do not depend on N (it is progressive).
 template <int Dim>
 struct Poisson {
   static constexpr int dimension = Dim;
@@ -25,10 +28,11 @@ struct Poisson {
     detail::check_stream_count(N, "Poisson sampling");
     detail::check_pattern_size(N, Dim, 0, "Poisson sampling");
     PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
-    for (int j = 0; j < Dim; ++j) {
-      const RandomStream stream(seed, realization, static_cast<std::uint32_t>(j));
-      for (std::size_t i = 0; i < N; ++i) points(j, static_cast<Eigen::Index>(i)) = stream.uniform(i);
-    }
+    const std::uint64_t base = detail::pixel_seed(seed, realization);
+    for (int j = 0; j < Dim; ++j)
+      for (std::size_t i = 0; i < N; ++i)
+        points(j, static_cast<Eigen::Index>(i)) = detail::uniform_from_bits(
+            detail::stream_bits(base, 0, static_cast<std::uint32_t>(j), StreamDomain::pattern, i));
     return SamplingPattern<Dim>(std::move(points));
   }
 };

@@ -10,23 +10,24 @@
 // LatticeSampler: coordinate d of point i of the Cools–Kuo–Nuyens lattice sequence
 // (d < 3600), under a toroidal shift: its randomization. Every power-of-two prefix
 // 2^m is a rank-1 lattice of 2^m points.
-// Both cost what their per-value functions cost (patterns/halton.hpp, lattice.hpp):
+// Both cost what their per-value functions cost (sequences/halton.hpp, lattice.hpp):
 // constant time, no allocation, trivially copyable, thread-safe.
 #pragma once
 
 #include <cstdint>
 
 #include "freqmc/core/error.hpp"
-#include "freqmc/patterns/halton.hpp"
-#include "freqmc/patterns/lattice.hpp"
 #include "freqmc/samplers/pixel.hpp"
+#include "freqmc/sequences/halton.hpp"
+#include "freqmc/sequences/lattice.hpp"
+#include "freqmc/sequences/seeding.hpp"
 
 namespace freqmc {
 namespace samplers {
 
 class HaltonSampler {
  public:
-  using Randomization = patterns::HaltonRandomization;
+  using Randomization = HaltonRandomization;
 
   explicit HaltonSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble,
                          Randomization randomization = Randomization::owen)
@@ -37,14 +38,18 @@ class HaltonSampler {
       detail::fail("a Halton sampler without randomization is one sequence for every pixel: use Decorrelation::shared");
   }
 
-  /// Sample `index` of `pixel`, coordinate `dimension` < 1024, in [0, 1).
-  double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const {
-    if (dimension >= detail::kHaltonDimensions)
-      detail::fail("the Halton sampler has ", detail::kHaltonDimensions, " dimensions; dimension ", dimension, " was asked for");
+  /// Sample `index` of `pixel`, coordinate `dimension` < 1024 (FREQMC_ASSERT), in [0, 1).
+  double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+    FREQMC_ASSERT(dimension < detail::kHaltonDimensions);
     const auto seeds = detail::pixel_seeds(seed_, decorrelation_, pixel.key);
     return detail::shift_value(detail::halton_value(index, dimension, randomization_, seeds.base), seeds.shift, dimension);
   }
 
+  static constexpr int index_bits() noexcept { return 32; }
+  static constexpr std::uint64_t samples_per_pixel() noexcept { return std::uint64_t{1} << 32; }
+  /// One per prime 2 … 8161.
+  static constexpr std::uint64_t dimensions() noexcept { return detail::kHaltonDimensions; }
+  std::uint64_t seed() const noexcept { return seed_; }
   Decorrelation decorrelation() const noexcept { return decorrelation_; }
   Randomization randomization() const noexcept { return randomization_; }
 
@@ -64,15 +69,18 @@ class LatticeSampler {
     detail::check_decorrelation(decorrelation);
   }
 
-  /// Sample `index` of `pixel`, coordinate `dimension` < 3600, in [0, 1).
-  double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const {
-    if (dimension >= detail::kLatticeSequenceDimensions)
-      detail::fail("the lattice sampler has ", detail::kLatticeSequenceDimensions, " dimensions; dimension ", dimension,
-                   " was asked for");
+  /// Sample `index` of `pixel`, coordinate `dimension` < 3600 (FREQMC_ASSERT), in [0, 1).
+  double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+    FREQMC_ASSERT(dimension < detail::kLatticeSequenceDimensions);
     const auto seeds = detail::pixel_seeds(seed_, decorrelation_, pixel.key);
     return detail::shift_value(detail::lattice_sequence_value(index, dimension, seeds.base), seeds.shift, dimension);
   }
 
+  static constexpr int index_bits() noexcept { return 32; }
+  static constexpr std::uint64_t samples_per_pixel() noexcept { return std::uint64_t{1} << 32; }
+  /// The generating vector's 3600 components.
+  static constexpr std::uint64_t dimensions() noexcept { return detail::kLatticeSequenceDimensions; }
+  std::uint64_t seed() const noexcept { return seed_; }
   Decorrelation decorrelation() const noexcept { return decorrelation_; }
 
  private:

@@ -39,8 +39,10 @@
 #include <utility>
 
 #include "freqmc/core/error.hpp"
-#include "freqmc/patterns/detail.hpp"
-#include "freqmc/patterns/scramble.hpp"
+#include "freqmc/sequences/bits.hpp"
+#include "freqmc/sequences/hash.hpp"
+#include "freqmc/sequences/scramble.hpp"
+#include "freqmc/sequences/seeding.hpp"
 
 namespace freqmc {
 namespace samplers {
@@ -58,13 +60,6 @@ struct Pixel {
   constexpr std::uint32_t y() const noexcept { return static_cast<std::uint32_t>(key >> 32); }
 };
 
-/// How the samples of different pixels relate (see the file comment).
-enum class Decorrelation {
-  shared,   ///< the same sequence for every pixel (structured error)
-  scramble, ///< an independent randomization per pixel
-  shift,    ///< one randomization, then a per-pixel Cranley–Patterson shift
-};
-
 }  // namespace samplers
 
 namespace detail {
@@ -72,65 +67,6 @@ namespace detail {
 /// Refuses a Decorrelation that is none of the three (an integer cast to it).
 inline void check_decorrelation(samplers::Decorrelation decorrelation) {
   check_enum(decorrelation, 3, "the decorrelation");
-}
-
-/// The key of pixel `pixel` under sampler seed `seed` (the whole 64-bit key is hashed).
-constexpr std::uint64_t pixel_seed(std::uint64_t seed, std::uint64_t pixel) noexcept {
-  return hash_combine(seed, pixel);
-}
-
-/// The key of dimension pair `pair` of a pixel (or of the shared sequence).
-constexpr std::uint64_t pair_seed(std::uint64_t pixel_seed, std::uint32_t pair) noexcept {
-  return hash_combine(pixel_seed ^ 0x5851F42D4C957F2Dull, pair);
-}
-
-/// The seed of a pixel's values under a decorrelation: its own (scramble), or the
-/// sampler's (shared, shift); and, for shift, the seed of its shifts (0 otherwise).
-struct PixelSeeds {
-  std::uint64_t base;
-  std::uint64_t shift;
-};
-constexpr PixelSeeds pixel_seeds(std::uint64_t seed, samplers::Decorrelation decorrelation, std::uint64_t pixel) noexcept {
-  const std::uint64_t own = pixel_seed(seed, pixel);
-  return {decorrelation == samplers::Decorrelation::scramble ? own : mix64(seed ^ 0x94D049BB133111EBull),
-          decorrelation == samplers::Decorrelation::shift ? (own ^ 0x2545F4914F6CDD1Dull) | 1u : 0};
-}
-
-/// A 53-bit value x ∈ [0, 2^53) as a double x·2^-53 ∈ [0, 1).
-constexpr double unit_from_53_bits(std::uint64_t bits) noexcept {
-  return static_cast<double>(bits & ((std::uint64_t{1} << 53) - 1)) * 0x1.0p-53;
-}
-
-/// x + Δ mod 1 for x = a·2^-53 and Δ = the top 53 bits of `shift`: exact. Any other
-/// x ∈ [0, 1) is first truncated to a = ⌊x·2^53⌋ (x·2^53 is exact, a scaling by a power
-/// of two, and no addition follows it, so no contraction can change a).
-constexpr double shift_mod_one(double x, std::uint64_t shift) noexcept {
-  const auto a = static_cast<std::uint64_t>(x * 0x1.0p53);
-  return unit_from_53_bits(a + (shift >> 11));
-}
-
-/// The Cranley–Patterson shift (a 64-bit fraction) of one dimension of a pixel whose
-/// shift seed is `shift_seed`; 0 for seed 0 (no shift), without a branch.
-constexpr std::uint64_t pixel_shift(std::uint64_t shift_seed, std::uint32_t dimension) noexcept {
-  return mix64(shift_seed + (std::uint64_t{dimension} + 1) * 0xBF58476D1CE4E5B9ull) & (0 - std::uint64_t{shift_seed != 0});
-}
-
-/// x + the shift of (seeds, dimension) mod 1, or x when seeds.shift is 0.
-inline double shift_value(double x, std::uint64_t shift_seed, std::uint32_t dimension) noexcept {
-  return shift_seed == 0 ? x : shift_mod_one(x, pixel_shift(shift_seed, dimension));
-}
-
-/// The Morton (Z-order) code of (x, y): bits of x at even positions, y at odd ones.
-constexpr std::uint64_t morton_code(std::uint32_t x, std::uint32_t y) noexcept {
-  auto spread = [](std::uint64_t v) {
-    v = (v | (v << 16)) & 0x0000FFFF0000FFFFull;
-    v = (v | (v << 8)) & 0x00FF00FF00FF00FFull;
-    v = (v | (v << 4)) & 0x0F0F0F0F0F0F0F0Full;
-    v = (v | (v << 2)) & 0x3333333333333333ull;
-    v = (v | (v << 1)) & 0x5555555555555555ull;
-    return v;
-  };
-  return spread(x) | (spread(y) << 1);
 }
 
 /// Ahmed–Wonka's rank of a pixel: its Morton code's low `bits` bits (0 ≤ bits ≤ 32),
@@ -147,11 +83,13 @@ inline std::uint32_t z_order_rank(std::uint64_t seed, std::uint32_t x, std::uint
   return owen_scramble_fast(local << (32 - bits), tile_seed) >> (32 - bits);
 }
 
-/// Whether a sampler says how many bits its indices have (what ZOrder divides).
+/// Whether a sampler's aligned power-of-two blocks of samples are nets (what ZOrder
+/// divides between pixels).
 template <class Sampler, class = void>
-struct has_index_bits : std::false_type {};
+struct has_net_blocks : std::false_type {};
 template <class Sampler>
-struct has_index_bits<Sampler, std::void_t<decltype(std::declval<const Sampler&>().index_bits())>> : std::true_type {};
+struct has_net_blocks<Sampler, std::void_t<decltype(Sampler::aligned_blocks_are_nets)>>
+    : std::integral_constant<bool, Sampler::aligned_blocks_are_nets> {};
 
 }  // namespace detail
 
@@ -165,9 +103,9 @@ namespace samplers {
 /// (the tile's key is what the sampler hashes), so no two pixels share samples.
 template <class Sampler>
 class ZOrder {
-  static_assert(::freqmc::detail::has_index_bits<Sampler>::value,
-                "freqmc: ZOrder needs a base-2 sampler that says how many index bits it has, index_bits() "
-                "(SobolSampler, Pmj02Sampler)");
+  static_assert(::freqmc::detail::has_net_blocks<Sampler>::value,
+                "freqmc: ZOrder needs a base-2 sampler whose aligned power-of-two blocks of samples are nets "
+                "(aligned_blocks_are_nets: SobolSampler, Pmj02Sampler)");
 
  public:
   ZOrder(Sampler sampler, std::uint32_t samples_per_pixel, std::uint64_t seed = 0)
@@ -183,17 +121,21 @@ class ZOrder {
                              sampler.index_bits());
   }
 
-  /// Sample `index` < samples_per_pixel of `pixel` (its x and y), coordinate `dimension`.
-  double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const {
-    if (index >= samples_per_pixel())  // it would be a sample of the next pixel on the curve
-      ::freqmc::detail::fail("z-order: sample ", index, " of a pixel with ", samples_per_pixel(), " samples");
+  /// Sample `index` < samples_per_pixel (FREQMC_ASSERT: a larger one would be a sample
+  /// of the next pixel on the curve) of `pixel` (its x and y), coordinate `dimension`.
+  double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+    FREQMC_ASSERT(index < samples_per_pixel());
     std::uint64_t tile = 0;
     const std::uint32_t rank = ::freqmc::detail::z_order_rank(seed_, pixel.x(), pixel.y(), rank_bits_, tile);
     const std::uint32_t high = rank_bits_ == 0 ? 0 : rank << log2_samples_;
     return sampler_.value(Pixel::from_key(tile), high | index, dimension);
   }
 
-  std::uint32_t samples_per_pixel() const noexcept { return std::uint32_t{1} << log2_samples_; }
+  std::uint64_t samples_per_pixel() const noexcept { return std::uint64_t{1} << log2_samples_; }
+  int index_bits() const noexcept { return log2_samples_; }
+  std::uint64_t dimensions() const noexcept { return sampler_.dimensions(); }
+  std::uint64_t seed() const noexcept { return seed_; }
+  Decorrelation decorrelation() const noexcept { return sampler_.decorrelation(); }
   const Sampler& sampler() const noexcept { return sampler_; }
 
  private:

@@ -21,9 +21,10 @@
 #include <vector>
 
 #include "freqmc/core/error.hpp"
-#include "freqmc/patterns/pmj.hpp"
-#include "freqmc/patterns/scramble.hpp"
 #include "freqmc/samplers/pixel.hpp"
+#include "freqmc/sequences/pmj.hpp"
+#include "freqmc/sequences/scramble.hpp"
+#include "freqmc/sequences/seeding.hpp"
 
 namespace freqmc {
 namespace detail {
@@ -73,26 +74,29 @@ class Pmj02Sampler {
     table_ = &detail::pmj02_shared_table(log2_samples);
   }
 
-  /// Sample `index` < samples_per_pixel() of `pixel`, coordinate `dimension`, in [0, 1).
-  double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const {
-    if (index >= samples_per_pixel())
-      detail::fail("a PMJ02 sampler of 2^", table_->log2_count, " samples per pixel was asked for sample ", index);
+  /// Sample `index` < samples_per_pixel() (FREQMC_ASSERT) of `pixel`, coordinate
+  /// `dimension`, in [0, 1).
+  double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+    FREQMC_ASSERT(index < samples_per_pixel());
     const auto seeds = detail::pixel_seeds(seed_, decorrelation_, pixel.key);
-    const std::uint64_t pair = detail::mix64(seeds.base + (std::uint64_t{dimension >> 1} + 1) * 0x9E3779B97F4A7C15ull);
-    const int m = table_->log2_count;
+    const detail::PairKeys keys = detail::pair_keys(seeds.base, dimension >> 1);
     // Burley's shuffle within [0, 2^m): the nested scramble of the index's m digits.
-    const std::uint32_t j = m == 0 ? 0 : detail::owen_scramble_fast(index << (32 - m), static_cast<std::uint32_t>(pair >> 32)) >> (32 - m);
+    const std::uint32_t j = detail::shuffled_index(index, keys.shuffle(), table_->log2_count);
     const std::uint64_t fixed = table_->xy[2 * std::size_t{j} + (dimension & 1u)];
-    const std::uint64_t key = (dimension & 1u) ? pair * 0xD6E8FEB86659FD93ull : pair;
     // Scramble the top 32 digits; the 21 below stay (the table's random offsets).
-    const auto digits = detail::owen_scramble_fast(static_cast<std::uint32_t>(fixed >> 21), static_cast<std::uint32_t>(key));
-    const double u = detail::fraction_from_bits(digits, fixed);
-    return detail::shift_value(u, seeds.shift, dimension);
+    const auto digits = detail::owen_scramble_fast(static_cast<std::uint32_t>(fixed >> 21),
+                                                   static_cast<std::uint32_t>(keys.axis(dimension & 1u)));
+    return detail::shift_value(detail::fraction_from_bits(digits, fixed), seeds.shift, dimension);
   }
 
-  std::uint32_t samples_per_pixel() const noexcept { return std::uint32_t{1} << table_->log2_count; }
+  std::uint64_t samples_per_pixel() const noexcept { return std::uint64_t{1} << table_->log2_count; }
   /// Indices are below 2^index_bits() (what ZOrder divides between pixels).
   int index_bits() const noexcept { return table_->log2_count; }
+  /// Any dimension: pairs of the table, each with its own shuffle and scramble.
+  static constexpr std::uint64_t dimensions() noexcept { return std::uint64_t{1} << 32; }
+  /// Every aligned block of 2^m samples of a pair is a (0, m, 2)-net (what ZOrder needs).
+  static constexpr bool aligned_blocks_are_nets = true;
+  std::uint64_t seed() const noexcept { return seed_; }
   Decorrelation decorrelation() const noexcept { return decorrelation_; }
 
  private:

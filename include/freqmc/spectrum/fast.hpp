@@ -44,7 +44,7 @@
 
 #include <Eigen/Core>
 
-#include "freqmc/core/cell.hpp"
+#include "freqmc/sequences/cell.hpp"
 #include "freqmc/core/concepts.hpp"
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
@@ -156,7 +156,7 @@ struct SortedPoints {
 /// e = fma(x, n, −p) exact), and its in-cell offset s = l + W/2 − t ∈ [0, 1] (or half an
 /// ulp of p beyond an end when t is that close to a tap's edge: the kernel's polynomials
 /// hold there). The bucket sort and the spreading both call this, and p is the rounded
-/// product in both (core/cell.hpp): a tap fused into an FMA in one place and not in the
+/// product in both (sequences/cell.hpp): a tap fused into an FMA in one place and not in the
 /// other put points one row outside their slab.
 struct Tap {
   std::int64_t left;

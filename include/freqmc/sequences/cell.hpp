@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// freqmc/core/cell.hpp — integers from floating point, computed one way only.
+// freqmc/sequences/cell.hpp — integers from floating point, computed one way only.
 //
 // GCC contracts a·b + c into one fused multiply-add wherever FMA instructions are
 // enabled (-march=native, -mfma: its default is -ffp-contract=fast), and it does so

@@ -1,7 +1,8 @@
-// expect: ZOrder needs a base-2 sampler that says how many index bits it has
+// expect: ZOrder needs a base-2 sampler whose aligned power-of-two blocks of samples are nets
 // SPDX-License-Identifier: MIT
-// Z-order splits a base-2 sequence's index bits between pixels: a sampler without
-// index_bits() (Halton's bases are not all 2) is refused at compile time.
+// Z-order splits a base-2 sequence's index bits between pixels: a sampler whose aligned
+// power-of-two blocks are not nets (Halton's bases are not all 2) is refused at
+// compile time.
 #include <freqmc/samplers/halton_lattice.hpp>
 
 int main() {

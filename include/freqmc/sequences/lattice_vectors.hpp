@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// freqmc/patterns/lattice_vectors.hpp — a published generating vector of an extensible
+// freqmc/sequences/lattice_vectors.hpp — a published generating vector of an extensible
 // (embedded) rank-1 lattice sequence in base 2, for patterns/lattice.hpp.
 //
 // "lattice-32001-1024-1048576.3600" from F. Y. Kuo, "Lattice rule generating vectors",

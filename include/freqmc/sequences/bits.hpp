@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// freqmc/sequences/bits.hpp — bit operations of the sequences: reversal, counts,
+// Morton codes, wide products, and fixed-point fractions as doubles.
+#pragma once
+
+#include <cstdint>
+
+#include "freqmc/sequences/config.hpp"
+
+namespace freqmc {
+namespace detail {
+
+/// The bits of x in reverse order.
+FREQMC_HOST_DEVICE inline std::uint32_t reverse_bits(std::uint32_t x) noexcept {
+#if defined(__clang__) && __has_builtin(__builtin_bitreverse32)
+  return __builtin_bitreverse32(x);
+#else
+  x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  x = ((x >> 4) & 0x0F0F0F0Fu) | ((x & 0x0F0F0F0Fu) << 4);
+  return __builtin_bswap32(x);
+#endif
+}
+
+/// The 64 bits of x in reverse order: (rev(i) >> 11)·2^-53 is the van der Corput
+/// radical inverse φ_2(i mod 2^53), exactly.
+FREQMC_HOST_DEVICE constexpr std::uint64_t reverse_bits(std::uint64_t x) noexcept {
+  x = ((x >> 1) & 0x5555555555555555ull) | ((x & 0x5555555555555555ull) << 1);
+  x = ((x >> 2) & 0x3333333333333333ull) | ((x & 0x3333333333333333ull) << 2);
+  x = ((x >> 4) & 0x0F0F0F0F0F0F0F0Full) | ((x & 0x0F0F0F0F0F0F0F0Full) << 4);
+  return __builtin_bswap64(x);
+}
+
+/// Bits of a 64-bit word: set bits, and trailing and leading zeros of w ≠ 0.
+FREQMC_HOST_DEVICE inline int popcount64(std::uint64_t w) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_popcountll(w);
+#else
+  int c = 0;
+  for (; w != 0; w &= w - 1) ++c;
+  return c;
+#endif
+}
+FREQMC_HOST_DEVICE inline int trailing_zeros64(std::uint64_t w) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_ctzll(w);
+#else
+  int c = 0;
+  for (; (w & 1u) == 0; w >>= 1) ++c;
+  return c;
+#endif
+}
+FREQMC_HOST_DEVICE inline int leading_zeros64(std::uint64_t w) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_clzll(w);
+#else
+  int c = 0;
+  for (std::uint64_t top = std::uint64_t{1} << 63; (w & top) == 0; top >>= 1) ++c;
+  return c;
+#endif
+}
+
+/// The high 64 bits of the 128-bit product a·b; the low ones go to `low`.
+FREQMC_HOST_DEVICE inline std::uint64_t multiply_high(std::uint64_t a, std::uint64_t b, std::uint64_t& low) noexcept {
+#if defined(__SIZEOF_INT128__)
+  __extension__ typedef unsigned __int128 uint128;
+  const uint128 product = static_cast<uint128>(a) * b;
+  low = static_cast<std::uint64_t>(product);
+  return static_cast<std::uint64_t>(product >> 64);
+#else
+  const std::uint64_t a0 = a & 0xFFFFFFFFu, a1 = a >> 32, b0 = b & 0xFFFFFFFFu, b1 = b >> 32;
+  const std::uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+  const std::uint64_t middle = (p00 >> 32) + (p01 & 0xFFFFFFFFu) + (p10 & 0xFFFFFFFFu);
+  low = (middle << 32) | (p00 & 0xFFFFFFFFu);
+  return p11 + (p01 >> 32) + (p10 >> 32) + (middle >> 32);
+#endif
+}
+
+/// The Morton (Z-order) code of (x, y): bits of x at even positions, y at odd ones.
+FREQMC_HOST_DEVICE constexpr std::uint64_t morton_code(std::uint32_t x, std::uint32_t y) noexcept {
+  auto spread = [](std::uint64_t v) {
+    v = (v | (v << 16)) & 0x0000FFFF0000FFFFull;
+    v = (v | (v << 8)) & 0x00FF00FF00FF00FFull;
+    v = (v | (v << 4)) & 0x0F0F0F0F0F0F0F0Full;
+    v = (v | (v << 2)) & 0x3333333333333333ull;
+    v = (v | (v << 1)) & 0x5555555555555555ull;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1);
+}
+
+/// A 53-bit value x ∈ [0, 2^53) as a double x·2^-53 ∈ [0, 1) (higher bits ignored).
+FREQMC_HOST_DEVICE constexpr double unit_from_53_bits(std::uint64_t bits) noexcept {
+  return static_cast<double>(bits & ((std::uint64_t{1} << 53) - 1)) * 0x1.0p-53;
+}
+
+/// A double in [0, 1) whose top 32 bits are `digits` and whose next 21 bits are
+/// `low` (< 2^21): exactly representable.
+FREQMC_HOST_DEVICE constexpr double fraction_from_bits(std::uint32_t digits, std::uint64_t low) noexcept {
+  return static_cast<double>((std::uint64_t{digits} << 21) | (low & 0x1FFFFFu)) * 0x1.0p-53;
+}
+
+}  // namespace detail
+}  // namespace freqmc

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+// freqmc/sequences/sobol.hpp — the Sobol' sequence, per index, and its randomizations.
+//
+// I. M. Sobol', "On the distribution of points in a cube and the approximate
+// evaluation of integrals", USSR Comput. Math. Math. Phys. 7 (1967), with the
+// direction numbers of S. Joe and F. Y. Kuo (2008, new-joe-kuo-6.21201; see
+// sobol_direction_numbers.hpp) for 1024 dimensions, 32 bits, 2^32 points.
+//
+// Point i, dimension d is the XOR of the direction numbers v_{d,b} of the set bits b
+// of i (natural order, not Gray-code order), as a 32-bit binary fraction. Every
+// aligned block of 2^m consecutive indices is a (t, m, s)-net; dimensions 0 and 1
+// form a (0, 2)-sequence: each block of 2^m points puts exactly one point in every
+// elementary interval 2^-a × 2^-(m−a). The randomizations (scramble.hpp) keep that.
+//
+// Direction numbers (Joe and Kuo's recurrence, their eq. (2.2)): for a primitive
+// polynomial x^s + a_1 x^{s−1} + … + a_{s−1} x + 1 and initial odd m_k < 2^k,
+//   m_k = 2^s m_{k−s} ⊕ m_{k−s} ⊕ (⊕_{j=1}^{s−1} 2^j a_j m_{k−j})   for k > s,
+// and v_k = m_k / 2^k; dimension 0 has v_k = 2^-k (van der Corput).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "freqmc/sequences/bits.hpp"
+#include "freqmc/sequences/config.hpp"
+#include "freqmc/sequences/scramble.hpp"
+#include "freqmc/sequences/sobol_direction_numbers.hpp"
+
+namespace freqmc {
+
+/// How a Sobol' (or other base-2 digital) sequence is randomized.
+enum class SobolRandomization {
+  none,           ///< the deterministic sequence: x = 0.x_1 … x_32 exactly
+  digital_shift,  ///< x XOR s with a random s per dimension (Cranley–Patterson in base 2)
+  owen,           ///< Owen's nested uniform scrambling, an independent bit per tree node
+  owen_fast,      ///< Burley's hash-based Owen scrambling (Laine–Karras permutation)
+};
+
+namespace detail {
+
+/// The 32 direction numbers of each of the kSobolDimensions dimensions, as 32-bit
+/// fractions: v[d][b] for bit b of the index (128 KiB, no allocation).
+struct SobolMatrices {
+  std::array<std::array<std::uint32_t, 32>, kSobolDimensions> v{};
+
+  SobolMatrices() noexcept {
+    for (int b = 0; b < 32; ++b) v[0][static_cast<std::size_t>(b)] = 1u << (31 - b);
+    for (int d = 1; d < kSobolDimensions; ++d) {
+      const SobolPolynomial& p = kSobolPolynomials[d - 1];
+      const int s = p.degree;
+      std::array<std::uint64_t, 33> m{};  // m[1..32]: the direction integers
+      for (int k = 1; k <= s && k <= 32; ++k) m[static_cast<std::size_t>(k)] = kSobolInitialNumbers[p.first + k - 1];
+      for (int k = s + 1; k <= 32; ++k) {
+        std::uint64_t mk = (m[static_cast<std::size_t>(k - s)] << s) ^ m[static_cast<std::size_t>(k - s)];
+        for (int j = 1; j < s; ++j)
+          if ((p.coefficients >> (s - 1 - j)) & 1u) mk ^= m[static_cast<std::size_t>(k - j)] << j;
+        m[static_cast<std::size_t>(k)] = mk;
+      }
+      for (int b = 0; b < 32; ++b)
+        v[static_cast<std::size_t>(d)][static_cast<std::size_t>(b)] =
+            static_cast<std::uint32_t>(m[static_cast<std::size_t>(b + 1)] << (31 - b));
+    }
+  }
+};
+
+/// Built on first use, once per process (thread-safe static initialization, static
+/// storage: no allocation), never destroyed.
+inline const SobolMatrices& sobol_matrices() noexcept {
+  static const SobolMatrices matrices;
+  return matrices;
+}
+
+/// Point `index` of the dimension whose direction numbers are v, as a 32-bit fraction.
+FREQMC_HOST_DEVICE inline std::uint32_t sobol_bits(std::uint32_t index, const std::array<std::uint32_t, 32>& v) noexcept {
+  std::uint32_t x = 0;
+  for (int b = 0; index != 0; ++b, index >>= 1)
+    if (index & 1u) x ^= v[static_cast<std::size_t>(b)];
+  return x;
+}
+
+/// Dimension 1 of Sobol', bit-reversed, at index j: its generator matrix is Pascal's
+/// triangle mod 2 (m_k = (x + 1)^(k−1)), so digit k is the XOR of the bits b ⊇ k of j
+/// (Lucas: C(b, k) is odd iff the bits of k are among those of b), a superset sum
+/// over GF(2) done in five shift-and-mask steps. reverse_bits() of it is x_1(j).
+FREQMC_HOST_DEVICE constexpr std::uint32_t sobol_second_dimension_reversed(std::uint32_t j) noexcept {
+  j ^= (j >> 1) & 0x55555555u;
+  j ^= (j >> 2) & 0x33333333u;
+  j ^= (j >> 4) & 0x0F0F0F0Fu;
+  j ^= (j >> 8) & 0x00FF00FFu;
+  j ^= (j >> 16) & 0x0000FFFFu;
+  return j;
+}
+
+/// A randomized coordinate as a 53-bit fixed-point fraction (value·2^53), from the
+/// coordinate's 32 digits in reversed order (`reversed` = reverse_bits(x): the form the
+/// hash-based scramble works on; Sobol' dimension 0 at j is reverse(j), so its reversed
+/// digits are j itself) and its 64-bit key. The 21 digits below 2^-32 come from the
+/// same key: a hash of the scrambled digits (owen_fast), of the node under the leaf
+/// (owen), the key's own bits (digital shift), zeros (none).
+template <SobolRandomization R>
+FREQMC_HOST_DEVICE inline std::uint64_t sobol_randomized(std::uint32_t reversed, std::uint64_t key) noexcept {
+  std::uint32_t digits = 0;
+  std::uint64_t low = 0;
+  if constexpr (R == SobolRandomization::owen_fast) {
+    digits = reverse_bits(laine_karras_permutation(reversed, static_cast<std::uint32_t>(key)));
+    low = ((std::uint64_t{digits} ^ key) * 0x9E3779B97F4A7C15ull) >> 43;
+  } else if constexpr (R == SobolRandomization::owen) {
+    const std::uint32_t x = reverse_bits(reversed);
+    digits = owen_scramble_exact(x, key);
+    low = scrambled_low_digits(x, key);
+  } else if constexpr (R == SobolRandomization::digital_shift) {
+    digits = reverse_bits(reversed) ^ static_cast<std::uint32_t>(key >> 32);
+    low = key;
+  } else {
+    digits = reverse_bits(reversed);
+  }
+  return (std::uint64_t{digits} << 21) | (low & 0x1FFFFFu);
+}
+
+}  // namespace detail
+}  // namespace freqmc
