@@ -15,10 +15,11 @@ set(FREQMC_TESTS
   test_blue_noise
   test_pixel_samplers
   test_sweep_families
-  test_digests)
+  test_digests
+  test_pixel_assert)
 # The FFT-based parts, when FFTW3 was found.
 if(TARGET freqmc::fftw)
-  list(APPEND FREQMC_TESTS test_fftw test_spectrum_fast test_power_variance test_convergence)
+  list(APPEND FREQMC_TESTS test_fftw test_spectrum_fast test_power_variance test_convergence test_pixel_contract)
   # Regenerates include/freqmc/spectrum/kernel_table.hpp (16 s; not part of the suite):
   #   cmake --build build --target kernel_error_table && build/tests/kernel_error_table > …
   add_executable(kernel_error_table EXCLUDE_FROM_ALL tools/kernel_error_table.cpp)
@@ -28,7 +29,7 @@ endif()
 foreach(name IN LISTS FREQMC_TESTS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE freqmc::freqmc freqmc_project_options Catch2::Catch2WithMain)
-  if(name MATCHES "^test_(fftw|spectrum_fast|power_variance|convergence)$")
+  if(name MATCHES "^test_(fftw|spectrum_fast|power_variance|convergence|pixel_contract)$")
     target_link_libraries(${name} PRIVATE freqmc::fftw)
   endif()
   # One ctest test per TEST_CASE. A name that the Catch command line would split
@@ -87,6 +88,14 @@ add_executable(compile_ok EXCLUDE_FROM_ALL compile_ok.cpp)
 target_link_libraries(compile_ok PRIVATE freqmc::freqmc)
 add_test(NAME "compiles: correct use" COMMAND ${CMAKE_COMMAND} --build "${CMAKE_BINARY_DIR}" --target compile_ok)
 set_tests_properties("compiles: correct use" PROPERTIES RESOURCE_LOCK build_tree)
+
+# A renderer that only draws samples: the sequence and sampler headers with
+# -fno-exceptions, warnings as errors, and no Eigen on the include path (only freqmc's).
+add_test(NAME "compiles: samplers without Eigen or exceptions"
+  COMMAND sh -c "\"$0\" -std=c++17 -O2 -fno-exceptions -Wall -Wextra -Wpedantic -Wshadow -Werror -I\"$1\" \"$2\" -o \"$3\" && \"$3\""
+    ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/renderer_only.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/renderer_only)
+set_tests_properties("compiles: samplers without Eigen or exceptions" PROPERTIES PASS_REGULAR_EXPRESSION "every value in")
 
 # Consumers: a tiny project using freqmc through find_package after install, and
 # one through add_subdirectory.
