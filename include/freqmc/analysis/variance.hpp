@@ -28,6 +28,7 @@
 #include <optional>
 #include <vector>
 
+#include "freqmc/core/constants.hpp"
 #include "freqmc/analysis/aliasing.hpp"
 #include "freqmc/core/concepts.hpp"
 #include "freqmc/core/frequency.hpp"
@@ -52,7 +53,7 @@ inline std::complex<double> uniform_characteristic(std::int64_t k, std::int64_t 
   if (r <= -(n + 1) / 2) r += n;
   double s, c;
   sincos_turn(static_cast<double>(r) / (2.0 * static_cast<double>(n)), s, c);  // sin, cos of πr/n
-  const double x = 3.14159265358979323846 * (static_cast<double>(k) / static_cast<double>(n));
+  const double x = detail::pi * (static_cast<double>(k) / static_cast<double>(n));
   return std::complex<double>(c, -s) * (s / x);
 }
 
@@ -62,7 +63,7 @@ inline std::complex<double> uniform_characteristic(std::int64_t k, std::int64_t 
 /// directly (1 − sinc² ≥ 0.29 there, so the rounding of |φ|² is not amplified).
 inline double uniform_power_deficit(std::int64_t k, std::int64_t n) noexcept {
   if (k == 0) return 0.0;
-  const double x = 3.14159265358979323846 * (static_cast<double>(k) / static_cast<double>(n));
+  const double x = detail::pi * (static_cast<double>(k) / static_cast<double>(n));
   if (std::abs(x) < 1.0) {
     const double x2 = x * x;
     double term = x2 / 3.0, sum = 0.0;

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "freqmc/core/constants.hpp"
 #include "freqmc/core/error.hpp"
 
 namespace freqmc {
@@ -138,7 +139,7 @@ inline double normal_quantile(double alpha) {
   for (int i = 0; i < 100; ++i) {
     const double tail = std::erfc(z * root_half);
     const double g = std::log(tail) - log_alpha;
-    const double dg = -std::sqrt(2.0 / 3.14159265358979323846) * std::exp(-0.5 * z * z) / tail;
+    const double dg = -std::sqrt(2.0 / detail::pi) * std::exp(-0.5 * z * z) / tail;
     const double step = g / dg;
     z -= step;  // g is concave and decreasing: from above the root, steps stay above it
     if (std::abs(step) <= 1e-15 * z) break;

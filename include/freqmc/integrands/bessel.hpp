@@ -11,6 +11,8 @@
 
 #include <cmath>
 
+#include "freqmc/core/constants.hpp"
+
 namespace freqmc {
 namespace detail {
 
@@ -55,7 +57,7 @@ inline double bessel_j1(double x) noexcept {
     term *= (4.0 - odd * odd) / ((k + 1.0) * 8.0 * x);
   }
   const double s = std::sin(x), c = std::cos(x);
-  return (p * (s - c) + q * (s + c)) / std::sqrt(3.14159265358979323846 * x);
+  return (p * (s - c) + q * (s + c)) / std::sqrt(pi * x);
 }
 
 }  // namespace detail

@@ -12,13 +12,12 @@
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
 #include "freqmc/core/phase.hpp"
+#include "freqmc/core/constants.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/summation.hpp"
 
 namespace freqmc {
 namespace detail {
-
-inline constexpr double pi = 3.14159265358979323846;
 
 /// e^{−2πi t} for a phase t in turns.
 inline std::complex<double> unit_phasor(double t) noexcept {

@@ -37,7 +37,8 @@
 
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/phase.hpp"
-#include "freqmc/patterns/quadrature.hpp"
+#include "freqmc/core/constants.hpp"
+#include "freqmc/core/gauss_legendre.hpp"
 
 namespace freqmc {
 namespace detail {
@@ -68,11 +69,11 @@ struct SpreadKernel {
 class KernelTransform {
  public:
   explicit KernelTransform(const SpreadKernel& kernel) {
-    const auto rule = patterns::gauss_legendre(static_cast<std::size_t>(4 * kernel.width + 48));
+    const GaussLegendreRule rule = gauss_legendre_rule(static_cast<std::size_t>(4 * kernel.width + 48));
     const double half = 0.5 * kernel.width;
-    for (std::size_t q = 0; q < rule.size(); ++q) {
-      nodes_.push_back(rule.coordinate(0, q) * half);
-      scaled_.push_back(2.0 * half * rule.weight(q) * kernel(rule.coordinate(0, q) * half));
+    for (std::size_t q = 0; q < rule.nodes.size(); ++q) {
+      nodes_.push_back(rule.nodes[q] * half);
+      scaled_.push_back(2.0 * half * rule.weights[q] * kernel(rule.nodes[q] * half));
     }
   }
   double operator()(double xi) const noexcept {
