@@ -59,17 +59,38 @@ if(FREQMC_INSTALL)
   install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/freqmc")
 endif()
 
-# Flags for what this project compiles itself: tests, examples, benchmarks
-# (consumers of freqmc::freqmc choose their own).
-if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# Flags for what this project compiles itself: tests, examples, benchmarks (consumers
+# of freqmc::freqmc choose their own). A project that adds freqmc as a subproject gets
+# none of this: only the namespaced targets above.
+if(FREQMC_BUILD_TESTS OR FREQMC_BUILD_EXAMPLES OR FREQMC_BUILD_BENCHMARKS)
+  if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  add_library(freqmc_project_options INTERFACE)
+  target_compile_options(freqmc_project_options INTERFACE
+    $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wno-psabi>)
+  if(FREQMC_OPENMP)
+    find_package(OpenMP REQUIRED)
+    target_link_libraries(freqmc_project_options INTERFACE OpenMP::OpenMP_CXX)
+  endif()
 endif()
-add_library(freqmc_project_options INTERFACE)
-target_compile_options(freqmc_project_options INTERFACE
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wno-psabi>)
-if(FREQMC_OPENMP)
-  find_package(OpenMP REQUIRED)
-  target_link_libraries(freqmc_project_options INTERFACE OpenMP::OpenMP_CXX)
+
+# The API reference (`cmake --build build --target docs`, into build/docs/html), when
+# Doxygen is installed.
+if(PROJECT_IS_TOP_LEVEL)
+  find_package(Doxygen QUIET)
+  if(DOXYGEN_FOUND)
+    set(DOXYGEN_PROJECT_NAME "freqmc")
+    set(DOXYGEN_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/docs")
+    set(DOXYGEN_EXTRACT_ALL YES)
+    set(DOXYGEN_EXCLUDE_PATTERNS "*/detail/*")
+    set(DOXYGEN_EXCLUDE_SYMBOLS "detail" "*::detail::*")
+    set(DOXYGEN_USE_MDFILE_AS_MAINPAGE "${PROJECT_SOURCE_DIR}/README.md")
+    set(DOXYGEN_GENERATE_LATEX NO)
+    set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)
+    doxygen_add_docs(docs "${PROJECT_SOURCE_DIR}/include/freqmc" "${PROJECT_SOURCE_DIR}/README.md"
+      COMMENT "The API reference, into ${PROJECT_BINARY_DIR}/docs/html")
+  endif()
 endif()
 
 if(FREQMC_BUILD_TESTS)

@@ -110,6 +110,14 @@ add_test(NAME "consumer: add_subdirectory"
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${consumer_build}/add_subdirectory -DMODE=add_subdirectory
     -DCXX=${CMAKE_CXX_COMPILER}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake")
+if(EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  add_test(NAME "consumer: FetchContent from a local clone"
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${consumer_build}/fetch_content -DMODE=fetch_content
+      -DCXX=${CMAKE_CXX_COMPILER}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake")
+  set_tests_properties("consumer: FetchContent from a local clone" PROPERTIES TIMEOUT 600)
+endif()
 set_tests_properties("consumer: find_package after install" "consumer: add_subdirectory" PROPERTIES TIMEOUT 600)
 
 # ---- Sweep JSON and fuzzing of the file readers (tests/fuzz/) --------------------------

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Builds and runs tests/consumer against freqmc, either installed (MODE=find_package)
-# or as a subdirectory (MODE=add_subdirectory). Any failing step fails the test.
+# or as a subdirectory (MODE=add_subdirectory), or fetched from the git repository of
+# the source tree (MODE=fetch_content: its committed HEAD). Any failing step fails the test.
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -20,8 +21,9 @@ if(MODE STREQUAL "find_package")
   run(${CMAKE_COMMAND} -S "${consumer}" -B "${WORK_DIR}/build" -DCMAKE_CXX_COMPILER=${CXX}
       -DCMAKE_PREFIX_PATH=${prefix} -DFREQMC_CONSUMER_MODE=find_package)
 else()
+  # add_subdirectory, or fetch_content (from the git repository at SOURCE_DIR, its HEAD)
   run(${CMAKE_COMMAND} -S "${consumer}" -B "${WORK_DIR}/build" -DCMAKE_CXX_COMPILER=${CXX}
-      -DFREQMC_CONSUMER_MODE=add_subdirectory -DFREQMC_SOURCE_DIR=${SOURCE_DIR})
+      -DFREQMC_CONSUMER_MODE=${MODE} -DFREQMC_SOURCE_DIR=${SOURCE_DIR})
 endif()
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/consumer")
