@@ -9,6 +9,7 @@
 // the suite is deterministic, and α is the chance that a correct implementation fails
 // for a seed drawn at random. Family-wise α of the file: 1e-3.
 #include <freqmc/freqmc.hpp>
+#include <freqmc/core/statistics.hpp>
 #include <freqmc/patterns/blue_noise.hpp>
 
 #include <catch2/catch.hpp>
@@ -272,10 +273,31 @@ TEST_CASE("Poisson disk gives exactly N points and reports its radius", "[poisso
     REQUIRE(set.pattern.size() == N);
     if (N > 1) CHECK(min_distance(set.pattern) >= set.radius * (1 - 1e-12));
   }
-  // ρ = (C/C_pack)^{1/Dim}: the documented relative radii.
-  CHECK(patterns::PoissonDisk<2>::relative_radius() == Approx(std::sqrt(0.6150 * std::sqrt(3.0) / 2)).epsilon(1e-12));
-  CHECK(patterns::PoissonDisk<3>::relative_radius() == Approx(std::cbrt(0.5755 / std::sqrt(2.0))).epsilon(1e-12));
   CHECK(patterns::PoissonDisk<2>::packing_radius(1000) == Approx(std::sqrt(2.0 / (std::sqrt(3.0) * 1000))).epsilon(1e-15));
+}
+
+// The relative radius ρ = r / r_pack(N) that the target-N rule assumes is what Bridson's
+// sets measure: a maximal set of radius r has about ρ^Dim·C_pack / r^Dim points, C_pack
+// the densest packing's points per r_pack^Dim (2/√3 hexagonal, √2 face-centred cubic).
+// Measured here on 12 independent maximal sets: the mean count must lie within 4.5
+// standard errors (from the sets' own spread; a t-quantile with 11 degrees of freedom,
+// α ≈ 10⁻³) of the count the constant predicts.
+template <int Dim>
+void check_relative_radius(double r) {
+  const double c_pack = Dim == 2 ? 2.0 / std::sqrt(3.0) : std::sqrt(2.0);
+  const double predicted = std::pow(patterns::PoissonDisk<Dim>::relative_radius(), Dim) * c_pack / std::pow(r, Dim);
+  RunningMoments counts;
+  for (std::uint64_t q = 0; q < 12; ++q)
+    counts.add(static_cast<double>(patterns::PoissonDisk<Dim>::with_radius(r, 99).maximal(q).maximal_size));
+  INFO(Dim << "-D, r = " << r << ": mean count " << counts.mean() << " ± " << counts.standard_error() << ", predicted "
+           << predicted);
+  CHECK(std::abs(counts.mean() - predicted) <= 4.5 * counts.standard_error());
+  CHECK(counts.standard_error() < 0.01 * predicted);  // the check above has teeth: ±1 % at most
+}
+
+TEST_CASE("the target-N rule's relative radius is what Bridson's sets measure", "[poisson_disk]") {
+  check_relative_radius<2>(0.01);  // about 6150 points a set
+  check_relative_radius<3>(0.04);  // about 9000
 }
 
 TEST_CASE("Poisson disk thins its excess without leaving holes", "[poisson_disk]") {

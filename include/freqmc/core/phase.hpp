@@ -12,6 +12,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <array>
 #include <cstddef>
 #include <utility>
 
@@ -98,6 +100,65 @@ inline void sincos_turn(double t, double& s, double& c) noexcept {
   s = quadrant >= 2.0 ? -ss : ss;
   c = (quadrant == 1.0 || quadrant == 2.0) ? -cc : cc;
 }
+
+// sin and cos of 2πt for a 32-bit fraction t = j/2^32 by fixed polynomials, for
+// algorithms whose output must be the same bits everywhere (std::sin and std::cos are
+// not correctly rounded, and differ between libraries): the blue-noise generators.
+
+/// sin(2πr) = r Σ_m S[m] r^{2m} and cos(2πr) = Σ_m C[m] r^{2m}: the Taylor
+/// coefficients (2π)^n/n! with their signs, correctly rounded to double (computed in
+/// 60-digit decimal arithmetic). On |r| ≤ 1/8 the first omitted terms are below 1e-17.
+inline constexpr double kSinTurn[9] = {0x1.921fb54442d18p+2,  -0x1.4abbce625be53p+5, 0x1.466bc6775aae2p+6,
+                                       -0x1.32d2cce62bd86p+6, 0x1.50783487ee782p+5,  -0x1.e3074fde8871fp+3,
+                                       0x1.e8f434d018d63p+1,  -0x1.6fadb9f155744p-1, 0x1.aaec32af93359p-4};
+inline constexpr double kCosTurn[9] = {0x1.0000000000000p+0,  -0x1.3bd3cc9be45dep+4, 0x1.03c1f081b5ac4p+6,
+                                       -0x1.55d3c7e3cbffap+6, 0x1.e1f506891babbp+5,  -0x1.a6d1f2a204a8cp+4,
+                                       0x1.f9d38a3763cc3p+2,  -0x1.b6e24f44b128fp+0, 0x1.20c62c2f2d7f5p-2};
+
+/// (cos 2πt, sin 2πt) for t = j/2^32, by an exact quarter-turn reduction and Horner's
+/// rule with explicit fma: the same bits on every machine.
+inline std::array<double, 2> fixed_turn(std::uint32_t j) noexcept {
+  const std::uint32_t quadrant = ((j + (std::uint32_t{1} << 29)) >> 30) & 3u;  // nearest quarter turn
+  const auto offset = static_cast<std::int32_t>(j - (quadrant << 30));     // exact, |offset| ≤ 2^29
+  const double r = static_cast<double>(offset) * 0x1.0p-32, r2 = r * r;    // |r| ≤ 1/8, exact
+  double s = kSinTurn[8], c = kCosTurn[8];
+  for (int m = 7; m >= 0; --m) {
+    s = std::fma(s, r2, kSinTurn[m]);
+    c = std::fma(c, r2, kCosTurn[m]);
+  }
+  s *= r;
+  // Rotate by quadrant quarter turns: exact swaps and sign changes, without branches
+  // (the quadrant is random).
+  const bool odd = (quadrant & 1u) != 0;
+  const double a = odd ? s : c, b = odd ? c : s;
+  const double x_sign = quadrant == 1u || quadrant == 2u ? -1.0 : 1.0, y_sign = quadrant >= 2u ? -1.0 : 1.0;
+  return {x_sign * a, y_sign * b};
+}
+
+/// (cos 2πt, sin 2πt) for t = j/2^32 from a table of 2^10 turns and a short series:
+/// t = (h + 1/2)/2^10 + δ/2π with |δ| ≤ π/2^10, cos δ and sin δ to degree 4 and 5
+/// (omitted terms below 1e-18), then one rotation. The table comes from fixed_turn(), so
+/// every value is the same bits on every machine.
+class FixedTurnTable {
+ public:
+  static constexpr int kBits = 10;
+  FixedTurnTable() {
+    for (std::uint32_t h = 0; h < (1u << kBits); ++h)
+      table_[h] = fixed_turn((h << (32 - kBits)) + (std::uint32_t{1} << (31 - kBits)));
+  }
+  std::array<double, 2> operator()(std::uint32_t j) const noexcept {
+    constexpr double kTwoPiOver2to32 = 0x1.921fb54442d18p-30;  // 2π/2^32, correctly rounded
+    const std::array<double, 2>& base = table_[j >> (32 - kBits)];
+    const auto rest = static_cast<std::int32_t>(j & ((1u << (32 - kBits)) - 1)) - (1 << (31 - kBits));
+    const double delta = static_cast<double>(rest) * kTwoPiOver2to32, z = delta * delta;
+    const double c = std::fma(std::fma(z, 1.0 / 24.0, -0.5), z, 1.0);
+    const double s = delta * std::fma(std::fma(z, 1.0 / 120.0, -1.0 / 6.0), z, 1.0);
+    return {std::fma(base[0], c, -(base[1] * s)), std::fma(base[1], c, base[0] * s)};
+  }
+
+ private:
+  std::array<std::array<double, 2>, (1u << kBits)> table_;
+};
 
 }  // namespace detail
 }  // namespace freqmc
