@@ -9,6 +9,7 @@
 //
 //   bench_fast_spectrum --benchmark_out=fast.json --benchmark_out_format=json
 #include <benchmark/benchmark.h>
+#include <freqmc/fft.hpp>
 #include <freqmc/analysis/power.hpp>
 #include <freqmc/freqmc.hpp>
 #include <freqmc/spectrum/fast.hpp>

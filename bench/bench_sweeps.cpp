@@ -17,6 +17,7 @@
 // Environment: FREQMC_SWEEP_REALIZATIONS (default 64).
 #include <benchmark/benchmark.h>
 
+#include <freqmc/fft.hpp>
 #include <freqmc/analysis/convergence.hpp>
 #include <freqmc/freqmc.hpp>
 #include <freqmc/integrands/sweep_families.hpp>

@@ -9,6 +9,7 @@
 //   nufft_driver reference DIM POINTS_FILE FREQS_FILE OUT_FILE
 //       FREQS_FILE: M·DIM int64 frequencies; OUT_FILE gets the exact Ŝ at each
 //       (direct evaluator, ~1e-17·Σ|w_i|), and Σ|w_i| last.
+#include <freqmc/fft.hpp>
 #include <freqmc/freqmc.hpp>
 #include <freqmc/spectrum/fast.hpp>
 

@@ -6,6 +6,7 @@
 //   power_spectrum_image [output directory]
 // writes <name>_power.png (2K+1 pixels square, DC at the center), <name>_power.csv and
 // <name>_radial.csv for each pattern. PNG by stb_image_write (Debian's libstb-dev).
+#include <freqmc/fft.hpp>
 #include <freqmc/analysis/power.hpp>
 #include <freqmc/freqmc.hpp>
 

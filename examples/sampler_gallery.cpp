@@ -8,6 +8,7 @@
 // <sampler>_<N>_power.png (|k|∞ ≤ 2√N, DC at the center, log scale from 0.01× to
 // 10× white noise) and <sampler>_<N>_radial.csv; and prints one line per sampler with
 // the mean power in the low-frequency disk |k| < √N/4 (white noise: 1).
+#include <freqmc/fft.hpp>
 #include <freqmc/analysis/power.hpp>
 #include <freqmc/freqmc.hpp>
 #include <freqmc/patterns/blue_noise.hpp>

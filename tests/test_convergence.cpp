@@ -4,6 +4,7 @@
 // measured errors, and known rates come out of real sweeps.
 #include <catch2/catch.hpp>
 
+#include <freqmc/fft.hpp>
 #include <freqmc/analysis/convergence.hpp>
 #include <freqmc/analysis/sweep_prediction.hpp>
 #include <freqmc/freqmc.hpp>

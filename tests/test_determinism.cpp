@@ -4,6 +4,7 @@
 // teams), with dynamic teams, and whatever Eigen::setNbThreads() says (DESIGN §4: fixed
 // reduction orders). This file is built with OpenMP whenever the compiler has it, so the
 // README's test command runs it; without OpenMP it checks std::thread callers only.
+#include <freqmc/fft.hpp>
 #include <freqmc/freqmc.hpp>
 #include <freqmc/analysis/power.hpp>
 #include <freqmc/spectrum/spectrum.hpp>

@@ -4,6 +4,7 @@
 // Statistical checks are z-tests with the stated family-wise α (Bonferroni); seeds are
 // fixed, so the suite is deterministic, and α is the chance that a correct
 // implementation fails for seeds drawn at random.
+#include <freqmc/fft.hpp>
 #include <freqmc/analysis/power.hpp>
 #include <freqmc/analysis/variance.hpp>
 #include <freqmc/freqmc.hpp>

@@ -6,6 +6,7 @@
 // ≈ 2^-64 relative per term: 10^-16 of the smallest tolerance) for small patterns,
 // closed forms for the large crowded ones, and the exact evaluator (within
 // kDirectAccuracy = 1e-13·Σ|w_i|, added to the allowance) where neither is practical.
+#include <freqmc/fft.hpp>
 #include <freqmc/freqmc.hpp>
 #include <freqmc/spectrum/spectrum.hpp>
 

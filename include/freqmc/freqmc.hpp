@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // freqmc/freqmc.hpp — everything but FFTW: patterns and renderer samplers, the
-// per-pixel query API, integrands, exact spectra and the error as aliasing at DC.
-// Needs Eigen only.
+// per-pixel query API and its bridge, integrands, exact spectra, the error as aliasing
+// at DC, power spectra, variance, sweeps. Needs Eigen only; the FFT module is
+// freqmc/fft.hpp.
 #pragma once
 
 #include "freqmc/core/concepts.hpp"
@@ -26,6 +27,8 @@
 #include "freqmc/patterns/regular.hpp"
 #include "freqmc/patterns/sobol.hpp"
 
+#include "freqmc/samplers/bridge.hpp"
+#include "freqmc/samplers/contract.hpp"
 #include "freqmc/samplers/halton_lattice.hpp"
 #include "freqmc/samplers/pixel.hpp"
 #include "freqmc/samplers/pmj02.hpp"
@@ -44,3 +47,6 @@
 
 #include "freqmc/analysis/aliasing.hpp"
 #include "freqmc/analysis/convergence.hpp"
+#include "freqmc/analysis/power.hpp"
+#include "freqmc/analysis/sweep_prediction.hpp"
+#include "freqmc/analysis/variance.hpp"

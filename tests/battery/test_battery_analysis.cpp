@@ -9,6 +9,7 @@
 // points integrates frequencies below n exactly and aliases frequency n onto DC; the
 // periodogram of one point is 1; 1-D jitter's (1 − sinc²(πk/n))/n), an invariant
 // (scale invariance of P, bit-exact round trips) or an exact count.
+#include <freqmc/fft.hpp>
 #include <freqmc/analysis/aliasing.hpp>
 #include <freqmc/analysis/convergence.hpp>
 #include <freqmc/analysis/power.hpp>

@@ -8,6 +8,7 @@
 // memory or finiteness; the sweep families' constructors at extreme seeds, indices and
 // scales. Legal extremes are checked against closed forms (with exact phases from
 // oracle.hpp), identities such as Σ_k f̂(k) e^{2πik·c} = f(c), or invariants.
+#include <freqmc/fft.hpp>
 #include <freqmc/freqmc.hpp>
 #include <freqmc/integrands/sampled.hpp>
 #include <freqmc/integrands/sweep_families.hpp>

@@ -3,6 +3,7 @@
 // and extreme inputs. Legal extremes are checked against tests/oracle.hpp (exact phases,
 // long double, error ≈ 2^-64 relative per term) within the evaluator's stated accuracy:
 // kDirectAccuracy = 1e-13·Σ|w| for the exact evaluator, tol·Σ|w| for the fast one.
+#include <freqmc/fft.hpp>
 #include <freqmc/freqmc.hpp>
 #include <freqmc/spectrum/spectrum.hpp>
 

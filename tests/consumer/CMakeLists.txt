@@ -24,3 +24,10 @@ else()
 endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE freqmc::freqmc)
+# freqmc::freqmc needs no FFTW: a poisoned fftw3.h first on the include path fails the
+# build if anything in freqmc.hpp reaches for it.
+target_include_directories(consumer BEFORE PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/no_fftw")
+if(TARGET freqmc::fftw)
+  add_executable(consumer_fft main_fft.cpp)
+  target_link_libraries(consumer_fft PRIVATE freqmc::fftw)
+endif()

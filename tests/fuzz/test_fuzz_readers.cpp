@@ -13,6 +13,7 @@
 #include "sweep_json_reader.hpp"
 #endif
 
+#include <freqmc/fft.hpp>
 #include <freqmc/patterns/jittered.hpp>
 #include <freqmc/patterns/poisson.hpp>
 

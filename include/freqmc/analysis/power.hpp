@@ -39,7 +39,7 @@
 #include "freqmc/core/frequency.hpp"
 #include "freqmc/core/statistics.hpp"
 #include "freqmc/core/summation.hpp"
-#include "freqmc/spectrum/spectrum.hpp"
+#include "freqmc/spectrum/direct.hpp"
 
 namespace freqmc {
 namespace detail {
@@ -169,13 +169,15 @@ class PowerSpectrum {
   std::vector<double> values_;
 };
 
-/// The periodogram P(k) = |Ŝ(k)|²/Σ_i w_i² on the grid, Ŝ to within tol·Σ|w_i| (tol = 0:
-/// exact; see spectrum()). P does not change when every weight is multiplied by one
-/// constant: the weights are divided by the power of two 2^e nearest below their largest
-/// magnitude (exact), so that Σ_i w_i² neither overflows nor underflows (weights of 1e200
-/// or of 1e-200); only weights that are all zero are refused.
-template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
-PowerSpectrum<Dim> periodogram(const Pattern& pattern, const FrequencyGrid<Dim>& grid, double tolerance = 0.0) {
+namespace detail {
+
+/// The periodogram of a pattern with Ŝ from `evaluate(pattern, grid)` (exact here, to a
+/// tolerance in analysis/fast_power.hpp). P does not change when every weight is
+/// multiplied by one constant: the weights are divided by the power of two 2^e nearest
+/// below their largest magnitude (exact), so that Σ_i w_i² neither overflows nor
+/// underflows (weights of 1e200 or of 1e-200); only weights that are all zero are refused.
+template <class Pattern, int Dim, class Evaluate>
+PowerSpectrum<Dim> periodogram_by(const Pattern& pattern, const FrequencyGrid<Dim>& grid, const Evaluate& evaluate) {
   detail::require_pattern<Pattern>();
   const auto view = detail::as_view(pattern);
   double largest = 0.0;
@@ -193,15 +195,33 @@ PowerSpectrum<Dim> periodogram(const Pattern& pattern, const FrequencyGrid<Dim>&
   // its products w_i·e^{−2πik·x_i} would lose digits to underflow, and the scaled copy
   // is transformed instead.
   const bool moderate = e >= -900;
-  Spectrum<Dim> s = moderate ? spectrum(pattern, grid, tolerance) : [&] {
+  Spectrum<Dim> s = moderate ? evaluate(pattern, grid) : [&] {
     Eigen::VectorXd weights(static_cast<Eigen::Index>(view.size()));
     for (std::size_t i = 0; i < view.size(); ++i) weights[static_cast<Eigen::Index>(i)] = std::ldexp(view.weight(i), -e);
-    return spectrum(SamplingPattern<Dim>(PointMatrix<Dim>(view.points()), std::move(weights)), grid, tolerance);
+    return evaluate(SamplingPattern<Dim>(PointMatrix<Dim>(view.points()), std::move(weights)), grid);
   }();
   PowerSpectrum<Dim> p(grid);
   const double scale = moderate ? std::ldexp(1.0, -e) : 1.0;
   for (std::size_t f = 0; f < grid.size(); ++f) p[f] = std::norm(s[f] * scale) / norm;
   return p;
+}
+
+/// Ŝ exactly (direct_spectrum), for periodogram_by.
+struct ExactEvaluator {
+  template <class P, int Dim>
+  Spectrum<Dim> operator()(const P& pattern, const FrequencyGrid<Dim>& grid) const {
+    return direct_spectrum(pattern, grid);
+  }
+};
+
+}  // namespace detail
+
+/// The periodogram P(k) = |Ŝ(k)|²/Σ_i w_i² on the grid, Ŝ exact (the same to a
+/// tolerance, by the FFT where faster: freqmc/fft.hpp). Invariant under a common
+/// scaling of the weights (see detail::periodogram_by).
+template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
+PowerSpectrum<Dim> periodogram(const Pattern& pattern, const FrequencyGrid<Dim>& grid) {
+  return detail::periodogram_by(pattern, grid, detail::ExactEvaluator{});
 }
 
 /// The expected power spectrum E P(k), accumulated one periodogram at a time.
@@ -378,23 +398,36 @@ class ExpectedPower {
   std::vector<RunningMoments> moments_;
 };
 
+namespace detail {
+
 /// E P(k) over realizations [first, first + count) of a generator's N-point patterns,
-/// each periodogram to tolerance tol (see spectrum()). count ≥ 1, and the range must
-/// not pass 2^64 − 1.
-template <class Generator, int Dim = Generator::dimension>
-ExpectedPower<Dim> expected_power(const Generator& generator, std::size_t N, const FrequencyGrid<Dim>& grid,
-                                  std::uint64_t first, std::uint64_t count, double tolerance = 0.0) {
+/// each periodogram `periodogram_of(pattern)`.
+template <class Generator, int Dim, class Periodogram>
+ExpectedPower<Dim> expected_power_by(const Generator& generator, std::size_t N, const FrequencyGrid<Dim>& grid,
+                                     std::uint64_t first, std::uint64_t count, const Periodogram& periodogram_of) {
   static_assert(is_pattern_generator_v<Generator>, "freqmc: expected_power needs a pattern generator G(N, realization)");
   detail::check_realizations(first, count, "expected_power");
   ExpectedPower<Dim> e(grid);
   for (std::uint64_t r = first; r - first < count; ++r) {
     try {
-      e.add(periodogram(generator(N, r), grid, tolerance));
+      e.add(periodogram_of(generator(N, r)));
     } catch (const invalid_argument& error) {
       detail::rethrow_with(error, "expected_power: realization ", r);
     }
   }
   return e;
+}
+
+}  // namespace detail
+
+/// E P(k) over realizations [first, first + count) of a generator's N-point patterns,
+/// each periodogram exact (to a tolerance, by the FFT where faster: freqmc/fft.hpp).
+/// count ≥ 1, and the range must not pass 2^64 − 1.
+template <class Generator, int Dim = Generator::dimension>
+ExpectedPower<Dim> expected_power(const Generator& generator, std::size_t N, const FrequencyGrid<Dim>& grid,
+                                  std::uint64_t first, std::uint64_t count) {
+  return detail::expected_power_by(generator, N, grid, first, count,
+                                   [&grid](const auto& pattern) { return periodogram(pattern, grid); });
 }
 
 /// A radial profile: ring m holds the frequencies k ≠ 0 with m·width ≤ |k|₂ < (m+1)·width.

@@ -420,4 +420,26 @@ std::complex<double> direct_spectrum(const Pattern& pattern,
   return direct_spectrum(pattern, FrequencyList<Dim>(std::vector<Frequency<Dim>>{k}))[0];
 }
 
+namespace detail {
+
+/// The direct evaluator's speed in point-frequency terms per nanosecond, measured
+/// (bench_direct_spectrum, one thread, AVX-512): 1-D, 2-D, 3-D.
+inline constexpr double kDirectTermsPerNanosecond[3] = {8.0, 20.0, 13.0};
+
+/// The direct evaluator's cost model: N·|grid| terms at the measured speed, in the
+/// nanoseconds the fast evaluator's cost model counts (spectrum/spectrum.hpp compares them).
+inline double direct_cost(int dim, std::size_t points, std::size_t frequencies) noexcept {
+  const int axis = dim < 1 ? 0 : dim > 3 ? 2 : dim - 1;
+  return static_cast<double>(points) * static_cast<double>(frequencies) / kDirectTermsPerNanosecond[axis];
+}
+
+}  // namespace detail
+
+/// Ŝ on the grid, exactly: direct_spectrum(). With a tolerance (freqmc/fft.hpp), the
+/// non-uniform FFT where it is faster.
+template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
+Spectrum<Dim> spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid) {
+  return direct_spectrum(pattern, grid);
+}
+
 }  // namespace freqmc

@@ -704,18 +704,26 @@ struct FastPlanCache {
   }
 };
 
+/// The points count a cached plan is made for: N rounded up to a power of two.
+inline std::size_t fast_plan_points(std::size_t n) noexcept {
+  int log_n = 0;
+  while ((std::size_t{1} << log_n) < n && log_n < 62) ++log_n;
+  return std::size_t{1} << log_n;
+}
+
 template <int Dim>
 std::shared_ptr<const FastSpectrum<Dim>> cached_fast_plan(const FrequencyGrid<Dim>& grid, double tol, std::size_t n) {
   FastPlanCache<Dim>& cache = FastPlanCache<Dim>::instance();
+  const std::size_t planned = fast_plan_points(n);
   int log_n = 0;
-  while ((std::size_t{1} << log_n) < n && log_n < 62) ++log_n;
+  while ((std::size_t{1} << log_n) < planned) ++log_n;
   const auto key = std::make_tuple(grid.bound(), tol, log_n);
   {
     std::lock_guard<std::mutex> hold(cache.mutex);
     const auto it = cache.plans.find(key);
     if (it != cache.plans.end()) return it->second;
   }
-  auto made = std::make_shared<const FastSpectrum<Dim>>(grid, tol, std::size_t{1} << log_n);
+  auto made = std::make_shared<const FastSpectrum<Dim>>(grid, tol, planned);
   std::lock_guard<std::mutex> hold(cache.mutex);
   return cache.plans.emplace(key, std::move(made)).first->second;
 }
