@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT
+// freqmc/spectrum/fast/bucket_sort.hpp — the fine grid's layout (slabs, buckets, the
+// leftmost tap of a point) and the counting sort of a pattern by bucket (see
+// spectrum/fast.hpp).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <tuple>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "freqmc/core/error.hpp"
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/sequences/cell.hpp"
+#include "freqmc/spectrum/fast/cost.hpp"
+#include "freqmc/spectrum/weight_scale.hpp"
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace freqmc {
+namespace detail {
+
+/// The pattern sorted by bucket (a block of rows along the last axis): one record of
+/// Dim coordinates and the weight per point, so that sorting writes one stream per
+/// bucket.
+template <int Dim>
+struct SortedPoints {
+  static constexpr int kRecord = Dim + 1;
+  std::vector<double> records;            // N × (Dim + 1)
+  std::vector<std::uint32_t> bucket;      // scratch: each point's bucket
+  std::vector<std::size_t> bucket_start;  // points of bucket b: [bucket_start[b], bucket_start[b+1])
+  double x(int axis, std::size_t i) const noexcept { return records[i * kRecord + static_cast<std::size_t>(axis)]; }
+  double w(std::size_t i) const noexcept { return records[i * kRecord + Dim]; }
+};
+
+/// Leftmost tap l = ⌈p − W/2⌉ of a point at grid position t = p + e (p = fl(x·n),
+/// e = fma(x, n, −p) exact), and its in-cell offset s = l + W/2 − t ∈ [0, 1] (or half an
+/// ulp of p beyond an end when t is that close to a tap's edge: the kernel's polynomials
+/// hold there). The bucket sort and the spreading both call this, and p is the rounded
+/// product in both (sequences/cell.hpp): a tap fused into an FMA in one place and not in the
+/// other put points one row outside their slab.
+struct Tap {
+  std::int64_t left;
+  double offset;
+};
+inline Tap leftmost_tap(double x, double n, double half_width) noexcept {
+  const double p = rounded_product(x, n);
+  const double e = std::fma(x, n, -p);
+  const double l = std::ceil(p - half_width);
+  return {static_cast<std::int64_t>(l), ((l + half_width) - p) - e};
+}
+
+/// The layout of the fine grid and of the slab buffers.
+template <int Dim>
+struct SpreadLayout {
+  std::int64_t n = 0;            // cells per axis
+  int width = 0, lanes = 0;      // W and the SIMD width it is padded to
+  std::int64_t halo = 0;         // H: padded coordinate = l + H on the axes < Dim − 1
+  std::int64_t padded = 0;       // n + 2H + lanes: the padded extent of those axes
+  std::int64_t groups = 0, buckets = 0, slabs = 0;
+  /// A bucket is `rows_per_bucket` rows of the last axis (a row group) and, in 3-D, a
+  /// cube of that many cells: consecutive points then overlap in the buffer, whose
+  /// part a bucket touches (≈ (8 + W)³ cells in 3-D) stays near the L1 cache.
+  static constexpr std::int64_t rows_per_bucket = Dim == 1 ? 512 : 8;
+  std::int64_t cube_side = 1;    // 3-D: cubes per axis of the padded coordinates
+  std::int64_t sub_buckets = 1;  // buckets per row group
+
+  SpreadLayout(std::int64_t n_, int width_, int lanes_) : n(n_), width(width_), lanes(lanes_) {
+    halo = width / 2 + 1;
+    padded = n + 2 * halo + lanes;
+    groups = (n + rows_per_bucket - 1) / rows_per_bucket;
+    if constexpr (Dim == 3) {
+      cube_side = (padded + rows_per_bucket - 1) / rows_per_bucket;
+      sub_buckets = cube_side * cube_side;
+    }
+    buckets = groups * sub_buckets;
+    // A fixed number of slabs (a function of the sizes only), each of whole row groups.
+    slabs = std::max<std::int64_t>(1, std::min<std::int64_t>({16, groups, n / (2 * (width + 4))}));
+  }
+  std::int64_t slab_first_bucket(std::int64_t s) const noexcept { return s * groups / slabs * sub_buckets; }
+  /// The bucket of a point from its (wrapped) last-axis row and, in 3-D, its padded
+  /// coordinates on axes 1 and 0.
+  std::int64_t bucket_of(std::int64_t row, std::int64_t padded1, std::int64_t padded0) const noexcept {
+    std::int64_t b = row / rows_per_bucket * sub_buckets;
+    if constexpr (Dim == 3) b += padded1 / rows_per_bucket * cube_side + padded0 / rows_per_bucket;
+    return b;
+  }
+  /// The row of the last axis where a point's taps start: its leftmost tap l ∈
+  /// [−W/2, n] wrapped into [0, n).
+  std::int64_t wrap_row(std::int64_t l) const noexcept { return l < 0 ? l + n : l >= n ? l - n : l; }
+  std::int64_t bucket_row(std::int64_t b) const noexcept { return std::min(n, b / sub_buckets * rows_per_bucket); }
+  /// Cells of one row of the last axis in a slab buffer (the other axes, padded).
+  std::int64_t row_cells() const noexcept {
+    std::int64_t c = 1;
+    for (int j = 0; j + 1 < Dim; ++j) c *= padded;
+    return Dim == 1 ? 1 : c;
+  }
+  /// Rows a slab buffer holds: its own, plus the W − 1 its last points reach
+  /// (plus `lanes` in 1-D, where the rows are the SIMD axis).
+  std::int64_t slab_rows(std::int64_t s) const noexcept {
+    return bucket_row(slab_first_bucket(s + 1)) - bucket_row(slab_first_bucket(s)) + width + (Dim == 1 ? lanes : 0);
+  }
+};
+
+/// Counting sort of the pattern into `out` (whose vectors are reused across calls), the
+/// weights scaled by `weights`.
+/// Within a bucket, points keep their index order whatever the number of threads:
+/// with OpenMP the points are cut into one contiguous range per thread, each range
+/// counted, the offsets laid out bucket by bucket with the ranges in index order, and
+/// each range scattered into its own slots — the same records as the serial sort.
+template <int Dim, class View>
+void sort_by_bucket(const View& pattern, const WeightScale& weights, const SpreadLayout<Dim>& layout,
+                    SortedPoints<Dim>& out) {
+  const std::size_t N = pattern.size();
+  const double n = static_cast<double>(layout.n), half = 0.5 * layout.width;
+  const auto buckets = static_cast<std::size_t>(layout.buckets);
+  out.bucket.resize(N);
+  out.bucket_start.assign(buckets + 1, 0);
+  out.records.resize(N * SortedPoints<Dim>::kRecord);
+  auto bucket_of = [&](std::size_t i) {
+    const Tap t = leftmost_tap(pattern.coordinate(Dim - 1, i), n, half);
+    std::int64_t c1 = 0, c0 = 0;
+    if constexpr (Dim == 3) {
+      c1 = leftmost_tap(pattern.coordinate(1, i), n, half).left + layout.halo;
+      c0 = leftmost_tap(pattern.coordinate(0, i), n, half).left + layout.halo;
+    }
+    return static_cast<std::uint32_t>(layout.bucket_of(layout.wrap_row(t.left), c1, c0));
+  };
+  double* const records = out.records.data();
+  auto scatter = [&](std::size_t first, std::size_t last, std::size_t* next) {
+    for (std::size_t i = first; i < last; ++i) {
+      double* const r = records + next[out.bucket[i]]++ * SortedPoints<Dim>::kRecord;
+      for (int j = 0; j < Dim; ++j) r[j] = pattern.coordinate(j, i);
+      r[Dim] = weights.scale(pattern.weight(i));
+    }
+  };
+  int ranges = 1;
+#if defined(_OPENMP)
+  if (N >= (std::size_t{1} << 16)) ranges = std::max(1, std::min(omp_get_max_threads(), 64));
+#endif
+  if (ranges == 1) {
+    for (std::size_t i = 0; i < N; ++i) ++out.bucket_start[(out.bucket[i] = bucket_of(i)) + 1];
+    for (std::size_t b = 1; b <= buckets; ++b) out.bucket_start[b] += out.bucket_start[b - 1];
+    std::vector<std::size_t> next(out.bucket_start.begin(), out.bucket_start.end() - 1);
+    scatter(0, N, next.data());
+    return;
+  }
+  // next[t·B + b]: the next slot of range t in bucket b. Work-shared loops over the
+  // ranges (not one range per thread of a team, which may be smaller than asked for:
+  // nested regions, OMP_DYNAMIC), with the offsets laid out in between.
+  std::vector<std::size_t> next(static_cast<std::size_t>(ranges) * buckets, 0);
+  auto range_first = [&](int t) { return N * static_cast<std::size_t>(t) / static_cast<std::size_t>(ranges); };
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+  for (int t = 0; t < ranges; ++t) {
+    std::size_t* const mine = next.data() + static_cast<std::size_t>(t) * buckets;
+    for (std::size_t i = range_first(t); i < range_first(t + 1); ++i) ++mine[out.bucket[i] = bucket_of(i)];
+  }
+  std::size_t running = 0;
+  for (std::size_t b = 0; b < buckets; ++b) {
+    out.bucket_start[b] = running;
+    for (std::size_t r = 0; r < static_cast<std::size_t>(ranges); ++r) {
+      const std::size_t count = next[r * buckets + b];
+      next[r * buckets + b] = running;
+      running += count;
+    }
+  }
+  out.bucket_start[buckets] = running;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+  for (int t = 0; t < ranges; ++t) scatter(range_first(t), range_first(t + 1), next.data() + static_cast<std::size_t>(t) * buckets);
+}
+
+}  // namespace detail
+}  // namespace freqmc

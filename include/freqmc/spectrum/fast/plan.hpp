@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: MIT
+// freqmc/spectrum/fast/plan.hpp — FastSpectrum, the plan: kernel, deconvolution
+// and FFT made once, evaluated on any pattern by sort, spread, FFT and deconvolution
+// (see spectrum/fast.hpp).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <tuple>
+#include <vector>
+
+#include "freqmc/core/concepts.hpp"
+#include "freqmc/core/error.hpp"
+#include "freqmc/core/frequency.hpp"
+#include "freqmc/spectrum/fast/spread.hpp"
+#include "freqmc/spectrum/fftw.hpp"
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace freqmc {
+
+/// A plan for fast spectra on one grid at one accuracy. Reusable across patterns and
+/// threads (operator() is const and thread-safe).
+template <int Dim>
+class FastSpectrum {
+  static_assert(Dim >= 1 && Dim <= 3, "freqmc: the fast evaluator handles 1, 2 and 3 dimensions");
+
+ public:
+  static constexpr int dimension = Dim;
+
+  /// Choices the cost model makes unless given.
+  struct Options {
+    /// Upsampling factor σ, one of 1.25, 1.5, 2, 2.5, 3; 0 lets the cost model choose.
+    double upsampling = 0.0;
+    /// How hard FFTW plans the transform (measure pays off when a plan serves many
+    /// patterns; wisdom_only uses imported wisdom, see fftw::import_wisdom).
+    fftw::Rigor rigor = fftw::Rigor::estimate;
+  };
+
+  /// `points` is the expected N, for the cost model (0: assume N = grid size).
+  FastSpectrum(const FrequencyGrid<Dim>& grid, double tolerance, std::size_t points = 0, Options options = {})
+      : grid_(grid), tolerance_(tolerance) {
+    if (!(tolerance >= 1e-14 && tolerance <= 1e-2))
+      detail::fail("fast spectrum tolerance ", tolerance, " must lie in [1e-14, 1e-2]");
+    if (options.upsampling != 0.0 &&
+        std::find(std::begin(detail::kUpsampling), std::end(detail::kUpsampling), options.upsampling) ==
+            std::end(detail::kUpsampling))
+      detail::fail("upsampling ", options.upsampling, " is not one of 1.25, 1.5, 2, 2.5, 3");
+    params_ = detail::choose_spread_parameters(Dim, grid.bound(), points != 0 ? points : grid.size(), tolerance,
+                                               options.upsampling);
+    if (params_.fine == 0)
+      detail::fail("the fast evaluator's fine grid for K = ", grid.bound(),
+                   " exceeds FFTW's sizes or this machine's memory; use direct_spectrum");
+    if (params_.error_bound > tolerance)
+      detail::fail("the fast evaluator cannot reach tolerance ", tolerance, " on this grid (best: ",
+                   params_.error_bound, "); use direct_spectrum");
+    const int W = params_.kernel.width, lanes = (W + 3) / 4 * 4;
+    const double bytes = detail::fast_memory_bytes(Dim, params_.fine, W);
+    if (!(bytes < 0x1.0p63))
+      detail::fail("the fast evaluator's fine grid of ", params_.fine, "^", Dim, " cells overflows the address space");
+    detail::check_allocation(static_cast<std::size_t>(bytes), 1, "the fast evaluator's fine grid and slab buffers");
+    poly_ = detail::KernelPolynomials(params_.kernel, lanes, detail::kernel_degree(W));
+    deconvolution_ = detail::KernelTransform(params_.kernel).inverse_on_grid(grid.bound(), params_.fine);
+    std::vector<int> dims(Dim, static_cast<int>(params_.fine));
+    // 1-D: one FFTW plan (cached). 2-D and 3-D: batches of rank-1 transforms shared by
+    // the threads, the bits independent of their number (fftw::BatchedRealTransform).
+    if constexpr (Dim == 1)
+      plan_ = fftw::plan(fftw::Kind::real_to_complex, dims, options.rigor);
+    else
+      batched_ = std::make_shared<const fftw::BatchedRealTransform>(dims, options.rigor);
+  }
+
+  const FrequencyGrid<Dim>& grid() const noexcept { return grid_; }
+  double tolerance() const noexcept { return tolerance_; }
+  /// The kernel's a-priori bound on |Ŝ_fast − Ŝ| / Σ|w_i| (≤ tolerance).
+  double error_bound() const noexcept { return params_.error_bound; }
+  int width() const noexcept { return params_.kernel.width; }
+  double beta() const noexcept { return params_.kernel.beta; }
+  double upsampling() const noexcept { return params_.upsampling; }
+  std::int64_t fine_size() const noexcept { return params_.fine; }
+
+  template <class Pattern>
+  Spectrum<Dim> operator()(const Pattern& pattern) const {
+    detail::require_pattern<Pattern>();
+    static_assert(std::decay_t<Pattern>::dimension == Dim, "freqmc: the pattern's dimension is not the plan's");
+    const auto view = detail::as_view(pattern);
+    const std::int64_t n = params_.fine;
+    const detail::SpreadLayout<Dim> layout(n, params_.kernel.width, poly_.lanes);
+    detail::check_allocation(view.size(), sizeof(double) * (Dim + 1) + sizeof(std::uint32_t),
+                             "the fast evaluator's sorted copy of the pattern");
+    const auto workspace = acquire();
+    detail::SpreadWorkspace<Dim>& ws = *workspace;
+    const detail::WeightScale weights(view);
+    detail::sort_by_bucket<Dim>(view, weights, layout, ws.sorted);
+    const std::size_t real_size = Dim == 1 ? plan_->real_size() : batched_->real_size();
+    const std::size_t complex_size = Dim == 1 ? plan_->complex_size() : batched_->complex_size();
+    if (ws.fine.size() != real_size) ws.fine = fftw::AlignedArray<double>(real_size);
+    if (ws.transformed.size() != complex_size) ws.transformed = fftw::AlignedArray<std::complex<double>>(complex_size);
+    detail::spread_dispatch<Dim>(params_.kernel.width, ws.sorted, layout, poly_, ws.buffers, ws.fine.data());
+    if constexpr (Dim == 1)
+      plan_->execute(ws.fine.data(), ws.transformed.data());
+    else
+      batched_->execute(ws.fine.data(), ws.transformed.data());
+    const std::complex<double>* const transformed = ws.transformed.data();
+
+    Spectrum<Dim> out(grid_);
+    const std::int64_t K = grid_.bound(), half = n / 2 + 1;
+    Frequency<Dim> k;
+    k.fill(-K);
+    for (std::size_t flat = 0; flat < out.size(); ++flat, detail::next_frequency<Dim>(k, K)) {
+      // B(k) at the FFT's index of k, or conj B(−k) when k_0 < 0 (not stored by r2c), and
+      // on the line k_0 = 0 when −k comes first: so the output is exactly Hermitian.
+      bool mirror = k[0] < 0;
+      if (k[0] == 0)
+        for (int j = 1; j < Dim; ++j)
+          if (k[j] != 0) {
+            mirror = k[j] < 0;
+            break;
+          }
+      std::int64_t index = 0;
+      double factor = 1.0;
+      for (int j = Dim - 1; j >= 0; --j) {
+        const std::int64_t kj = mirror ? -k[j] : k[j];
+        const std::int64_t wrapped = kj < 0 ? kj + n : kj;
+        index = index * (j == 0 ? half : n) + wrapped;
+        factor *= deconvolution_[static_cast<std::size_t>(k[j] < 0 ? -k[j] : k[j])];
+      }
+      const std::complex<double> b = transformed[static_cast<std::size_t>(index)];
+      out[flat] = weights.restore(factor * (mirror ? std::conj(b) : b));
+    }
+    return out;
+  }
+
+ private:
+  using Workspace = detail::SpreadWorkspace<Dim>;
+  /// A workspace from the pool (or a new one), returned to it when the handle dies.
+  std::shared_ptr<Workspace> acquire() const {
+    std::unique_ptr<Workspace> ws;
+    {
+      std::lock_guard<std::mutex> hold(pool_->mutex);
+      if (!pool_->free.empty()) {
+        ws = std::move(pool_->free.back());
+        pool_->free.pop_back();
+      }
+    }
+    if (!ws) ws = std::make_unique<Workspace>();
+    std::shared_ptr<Pool> pool = pool_;
+    return std::shared_ptr<Workspace>(ws.release(), [pool](Workspace* w) {
+      std::lock_guard<std::mutex> hold(pool->mutex);
+      pool->free.emplace_back(w);
+    });
+  }
+  struct Pool {
+    std::mutex mutex;
+    std::vector<std::unique_ptr<Workspace>> free;
+  };
+
+  FrequencyGrid<Dim> grid_;
+  double tolerance_;
+  detail::SpreadParameters params_;
+  detail::KernelPolynomials poly_;
+  std::vector<double> deconvolution_;
+  std::shared_ptr<const fftw::Plan> plan_;                        // 1-D
+  std::shared_ptr<const fftw::BatchedRealTransform> batched_;    // 2-D, 3-D
+  std::shared_ptr<Pool> pool_ = std::make_shared<Pool>();
+};
+}  // namespace freqmc

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+// freqmc/spectrum/fast/plan_cache.hpp — the plans fast_spectrum() keeps between calls,
+// and fast_spectrum() itself (see spectrum/fast.hpp).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <tuple>
+#include <vector>
+
+#include "freqmc/spectrum/fast/plan.hpp"
+
+namespace freqmc {
+
+namespace detail {
+
+/// The plans fast_spectrum() made, by grid, tolerance and ⌈log2 N⌉ (the cost model's
+/// choice depends on N only coarsely): repeated calls, a sweep's realizations, reuse
+/// them as FFTW reuses its plans. Never destroyed (a static destroyed at exit could
+/// outlive FFTW's own state or be used by another static's destructor).
+template <int Dim>
+struct FastPlanCache {
+  std::mutex mutex;
+  std::map<std::tuple<std::int64_t, double, int>, std::shared_ptr<const FastSpectrum<Dim>>> plans;
+  static FastPlanCache& instance() {
+    static FastPlanCache* const cache = new FastPlanCache;
+    return *cache;
+  }
+};
+
+/// The points count a cached plan is made for: N rounded up to a power of two.
+inline std::size_t fast_plan_points(std::size_t n) noexcept {
+  int log_n = 0;
+  while ((std::size_t{1} << log_n) < n && log_n < 62) ++log_n;
+  return std::size_t{1} << log_n;
+}
+
+template <int Dim>
+std::shared_ptr<const FastSpectrum<Dim>> cached_fast_plan(const FrequencyGrid<Dim>& grid, double tol, std::size_t n) {
+  FastPlanCache<Dim>& cache = FastPlanCache<Dim>::instance();
+  const std::size_t planned = fast_plan_points(n);
+  int log_n = 0;
+  while ((std::size_t{1} << log_n) < planned) ++log_n;
+  const auto key = std::make_tuple(grid.bound(), tol, log_n);
+  {
+    std::lock_guard<std::mutex> hold(cache.mutex);
+    const auto it = cache.plans.find(key);
+    if (it != cache.plans.end()) return it->second;
+  }
+  auto made = std::make_shared<const FastSpectrum<Dim>>(grid, tol, planned);
+  std::lock_guard<std::mutex> hold(cache.mutex);
+  return cache.plans.emplace(key, std::move(made)).first->second;
+}
+
+}  // namespace detail
+
+/// The number of plans fast_spectrum() holds, in all dimensions.
+inline std::size_t fast_plan_cache_size() {
+  std::size_t count = 0;
+  const auto add = [&count](auto& cache) {
+    std::lock_guard<std::mutex> hold(cache.mutex);
+    count += cache.plans.size();
+  };
+  add(detail::FastPlanCache<1>::instance());
+  add(detail::FastPlanCache<2>::instance());
+  add(detail::FastPlanCache<3>::instance());
+  return count;
+}
+
+/// Releases the plans (and their workspaces) fast_spectrum() keeps, e.g. after a sweep
+/// over many grids; plans still in use live on until their last evaluation ends.
+inline void clear_fast_plan_cache() {
+  const auto clear = [](auto& cache) {
+    std::lock_guard<std::mutex> hold(cache.mutex);
+    cache.plans.clear();
+  };
+  clear(detail::FastPlanCache<1>::instance());
+  clear(detail::FastPlanCache<2>::instance());
+  clear(detail::FastPlanCache<3>::instance());
+}
+
+/// Ŝ on the grid to within tol·Σ|w_i| by the non-uniform FFT, with a plan cached for
+/// later calls on the same grid and tolerance (clear_fast_plan_cache() releases them).
+template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
+Spectrum<Dim> fast_spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid, double tolerance) {
+  return (*detail::cached_fast_plan<Dim>(grid, tolerance, detail::as_view(pattern).size()))(pattern);
+}
+}  // namespace freqmc

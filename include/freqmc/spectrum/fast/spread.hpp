@@ -1,0 +1,282 @@
+// SPDX-License-Identifier: MIT
+// freqmc/spectrum/fast/spread.hpp — spreading the sorted points onto the fine grid,
+// slab by slab, with compensated merges where cells crowd, and the fold of the slabs
+// (see spectrum/fast.hpp).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <tuple>
+#include <vector>
+
+#include "freqmc/core/summation.hpp"
+#include "freqmc/spectrum/fast/bucket_sort.hpp"
+#include "freqmc/spectrum/fftw.hpp"
+#include "freqmc/spectrum/kernel.hpp"
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace freqmc {
+namespace detail {
+
+/// Spreads the points of buckets [first, last) into the slab buffer whose row 0 is
+/// row `row0` of the last axis and which holds `rows` rows. W taps per axis, padded to
+/// Lanes (zero taps).
+/// Kernel values are computed for batches of kBatch points at once, so that the
+/// Horner chains of different points overlap instead of waiting on each other.
+template <int Dim, int W, int Lanes>
+void spread_slab(const SortedPoints<Dim>& pts, std::size_t first, std::size_t last, std::int64_t row0,
+                 [[maybe_unused]] std::int64_t rows, const SpreadLayout<Dim>& layout, const KernelPolynomials& poly,
+                 double* buffer) {
+  using Taps = Eigen::Array<double, Lanes, 1>;
+  constexpr int kBatch = 8;
+  const double n = static_cast<double>(layout.n), half = 0.5 * W;
+  const int degree = poly.degree;
+  const double* const c = poly.coefficients.data();
+  const std::int64_t P = layout.padded, H = layout.halo, row_cells = layout.row_cells();
+  Taps kern[Dim][kBatch];
+  for (std::size_t i = first; i < last; i += kBatch) {
+    const int m = static_cast<int>(std::min<std::size_t>(kBatch, last - i));
+    std::int64_t index[kBatch] = {};
+    double offset[Dim][kBatch] = {};
+    for (int b = 0; b < m; ++b)
+      for (int j = 0; j < Dim; ++j) {
+        const Tap t = leftmost_tap(pts.x(j, i + static_cast<std::size_t>(b)), n, half);
+        offset[j][b] = t.offset;
+        if (j == Dim - 1) {
+          const std::int64_t row = layout.wrap_row(t.left) - row0;
+          FREQMC_ASSERT(row >= 0 && row + (Dim == 1 ? Lanes : W) <= rows);  // the bucket sort's slab
+          index[b] += row * row_cells;
+        } else {
+          FREQMC_ASSERT(t.left + H >= 0 && t.left + H + (j == 0 ? Lanes : W) <= P);
+          index[b] += (t.left + H) * (j == 0 ? 1 : P);
+        }
+      }
+    for (int j = 0; j < Dim; ++j) {
+      for (int b = 0; b < kBatch; ++b) kern[j][b] = Eigen::Map<const Taps>(c + degree * Lanes);
+      for (int r = degree - 1; r >= 0; --r) {
+        const Eigen::Map<const Taps> cr(c + r * Lanes);
+        for (int b = 0; b < kBatch; ++b) kern[j][b] = kern[j][b] * offset[j][b] + cr;
+      }
+    }
+    for (int b = 0; b < m; ++b) {
+      double* const base = buffer + index[b];
+      const double weight = pts.w(i + static_cast<std::size_t>(b));
+      if constexpr (Dim == 1) {
+        Eigen::Map<Taps>(base) += weight * kern[0][b];
+      } else if constexpr (Dim == 2) {
+        const Taps k0 = kern[0][b];
+        for (int r = 0; r < W; ++r) Eigen::Map<Taps>(base + r * P) += (weight * kern[1][b][r]) * k0;
+      } else {
+        const Taps k0 = kern[0][b];
+        for (int r2 = 0; r2 < W; ++r2) {
+          const double a2 = weight * kern[2][b][r2];
+          for (int r1 = 0; r1 < W; ++r1)
+            Eigen::Map<Taps>(base + (r2 * P + r1) * P) += (a2 * kern[1][b][r1]) * k0;
+        }
+      }
+    }
+  }
+}
+
+/// Adds a padded row (P = n + 2H + lanes cells, cell c belonging to (c − H) mod n) into
+/// a row of n cells: three straight runs, no division.
+inline void fold_row(const double* source, std::int64_t P, std::int64_t H, std::int64_t n, double* target) noexcept {
+  for (std::int64_t c = 0; c < H; ++c) target[n - H + c] += source[c];
+  for (std::int64_t c = 0; c < n; ++c) target[c] += source[H + c];
+  for (std::int64_t c = H + n; c < P; ++c) target[c - H - n] += source[c];
+}
+
+/// Adds one row of the last axis of a slab buffer (padded on the other axes) into a
+/// row of the fine grid (n^(Dim−1) cells, axis 0 contiguous).
+template <int Dim>
+void fold_buffer_row(const double* source, const SpreadLayout<Dim>& layout, double* target) noexcept {
+  const std::int64_t n = layout.n, P = layout.padded, H = layout.halo;
+  if constexpr (Dim == 2) {
+    fold_row(source, P, H, n, target);
+  } else {
+    for (std::int64_t c1 = 0; c1 < P; ++c1) {
+      const std::int64_t m1 = c1 < H ? n - H + c1 : c1 < H + n ? c1 - H : c1 - H - n;
+      fold_row(source + c1 * P, P, H, n, target + m1 * n);
+    }
+  }
+}
+
+/// One slab's buffers: the sum, and for crowded slabs a chunk and the compensation.
+struct SlabBuffers {
+  std::vector<double> sum, chunk, correction;
+};
+
+/// The fine grid from the slab buffers: grid = Σ_s fold(buffer_s), each cell's terms
+/// added in slab order and, within a slab, in row order — the order of folding slab
+/// after slab. In 2-D and 3-D the rows of the last axis are independent, so they are
+/// zeroed and filled in parallel (with OpenMP), the bits not depending on the threads.
+template <int Dim>
+void fold_all(const std::vector<SlabBuffers>& buffers, const SpreadLayout<Dim>& layout, double* grid) {
+  const std::int64_t n = layout.n, slabs = layout.slabs;
+  auto slab_first_row = [&](std::int64_t s) { return layout.bucket_row(layout.slab_first_bucket(s)); };
+  if constexpr (Dim == 1) {
+    std::fill(grid, grid + n, 0.0);
+    for (std::int64_t s = 0; s < slabs; ++s) {
+      const double* const buffer = buffers[static_cast<std::size_t>(s)].sum.data();
+      const std::int64_t row0 = slab_first_row(s), rows = layout.slab_rows(s);
+      for (std::int64_t r = 0; r < rows; ++r) grid[(row0 + r) % n] += buffer[r];
+    }
+  } else {
+    const std::int64_t cells = layout.row_cells(), grid_row = Dim == 2 ? n : n * n;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+    for (std::int64_t r = 0; r < n; ++r) {
+      double* const target = grid + r * grid_row;
+      std::fill(target, target + grid_row, 0.0);
+      for (std::int64_t s = 0; s < slabs; ++s) {
+        const std::int64_t row0 = slab_first_row(s), rows = layout.slab_rows(s);
+        for (std::int64_t j = ((r - row0) % n + n) % n; j < rows; j += n)
+          fold_buffer_row<Dim>(buffers[static_cast<std::size_t>(s)].sum.data() + j * cells, layout, target);
+      }
+    }
+  }
+}
+
+/// What one evaluation needs besides the plan, kept for the next one (no page faults).
+template <int Dim>
+struct SpreadWorkspace {
+  SortedPoints<Dim> sorted;
+  std::vector<SlabBuffers> buffers;  // one per slab
+  fftw::AlignedArray<double> fine;
+  fftw::AlignedArray<std::complex<double>> transformed;
+};
+
+/// Rounding must not grow with N (DESIGN §4): clustered points would otherwise add up
+/// millions of terms in one cell (10^7 points in one cell: 2·10^-12 relative, measured).
+/// A slab is spread plainly when no cell can receive more than kPlainContributions
+/// terms (bounded by its busiest bucket × the buckets covering a cell; rounding then
+/// typically √m·u ≤ 3·10^-14, below the least tolerance). Otherwise chunks of at most
+/// kChunkPoints points are spread into a scratch buffer and merged by compensated sums.
+inline constexpr std::size_t kPlainContributions = 65536;
+inline constexpr std::size_t kChunkPoints = 4096;
+
+/// The part of a slab buffer the points of bucket b can touch: last-axis rows [r0, r1),
+/// and on the padded axes cells [y0, y1) × [x0, x1) (3-D) or the whole padded width.
+struct Footprint {
+  std::int64_t r0, r1, y0, y1, x0, x1;
+};
+template <int Dim>
+Footprint footprint(const SpreadLayout<Dim>& layout, std::int64_t b, std::int64_t row0, std::int64_t rows) {
+  const std::int64_t P = layout.padded, step = SpreadLayout<Dim>::rows_per_bucket;
+  Footprint f{};
+  f.r0 = layout.bucket_row(b) - row0;
+  f.r1 = std::min(rows, f.r0 + step + layout.width + (Dim == 1 ? layout.lanes : 0));
+  f.y0 = 0, f.y1 = Dim == 3 ? P : 1;
+  f.x0 = 0, f.x1 = Dim == 1 ? 1 : P;
+  if constexpr (Dim == 3) {
+    const std::int64_t within = b % layout.sub_buckets;
+    f.y0 = within / layout.cube_side * step;
+    f.y1 = std::min(P, f.y0 + step + layout.width);
+    f.x0 = within % layout.cube_side * step;
+    f.x1 = std::min(P, f.x0 + step + layout.width + layout.lanes);
+  }
+  return f;
+}
+
+/// sum += chunk (Neumaier, the rounding kept in correction) over the footprint, and
+/// chunk = 0 there.
+template <int Dim>
+void merge_footprint(const Footprint& f, const SpreadLayout<Dim>& layout, double* chunk, double* sum,
+                     double* correction) {
+  const std::int64_t row = layout.row_cells(), P = layout.padded;
+  for (std::int64_t r = f.r0; r < f.r1; ++r)
+    for (std::int64_t y = f.y0; y < f.y1; ++y) {
+      const std::int64_t start = r * row + (Dim == 3 ? y * P : 0) + f.x0, end = start + (f.x1 - f.x0);
+      for (std::int64_t c = start; c < end; ++c) {
+        const double s = sum[c], x = chunk[c], t = s + x;
+        correction[c] += std::abs(s) >= std::abs(x) ? (s - t) + x : (x - t) + s;
+        sum[c] = t;
+        chunk[c] = 0.0;
+      }
+    }
+}
+
+template <int Dim, int W>
+void spread_all(const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout, const KernelPolynomials& poly,
+                std::vector<SlabBuffers>& buffers, double* grid) {
+  constexpr int Lanes = (W + 3) / 4 * 4;
+  const std::int64_t slabs = layout.slabs;
+  // A cell sees the points of the buckets whose footprints cover it: at most
+  // (1 + ⌈W/step⌉) along each bucketed axis.
+  const std::int64_t reach = 1 + (W + SpreadLayout<Dim>::rows_per_bucket - 1) / SpreadLayout<Dim>::rows_per_bucket;
+  const std::int64_t overlap = Dim == 3 ? reach * reach * reach : reach;
+  buffers.resize(static_cast<std::size_t>(slabs));
+  std::exception_ptr error;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(dynamic, 1)
+#endif
+  for (std::int64_t s = 0; s < slabs; ++s) {
+    try {
+      SlabBuffers& slab = buffers[static_cast<std::size_t>(s)];
+      std::vector<double>& buffer = slab.sum;
+      const std::int64_t rows = layout.slab_rows(s);
+      const auto cells = static_cast<std::size_t>(rows * layout.row_cells()) + Lanes;
+      buffer.assign(cells, 0.0);
+      const std::int64_t b0 = layout.slab_first_bucket(s), b1 = layout.slab_first_bucket(s + 1), row0 = layout.bucket_row(b0);
+      std::size_t busiest = 0;
+      for (std::int64_t b = b0; b < b1; ++b)
+        busiest = std::max(busiest, pts.bucket_start[static_cast<std::size_t>(b + 1)] - pts.bucket_start[static_cast<std::size_t>(b)]);
+      if (busiest * static_cast<std::size_t>(overlap) <= kPlainContributions) {
+        spread_slab<Dim, W, Lanes>(pts, pts.bucket_start[static_cast<std::size_t>(b0)],
+                                   pts.bucket_start[static_cast<std::size_t>(b1)], row0, rows, layout, poly,
+                                   buffer.data());
+        continue;
+      }
+      // Crowded: spread chunks of at most kChunkPoints points into a scratch
+      // buffer and merge each chunk's footprint into the slab by compensated sums.
+      std::vector<double>& chunk = slab.chunk;
+      std::vector<double>& correction = slab.correction;
+      chunk.assign(cells, 0.0);  // kept zero outside the footprints being merged
+      correction.assign(cells, 0.0);
+      for (std::int64_t b = b0; b < b1; ++b) {
+        const std::size_t first = pts.bucket_start[static_cast<std::size_t>(b)], last = pts.bucket_start[static_cast<std::size_t>(b + 1)];
+        if (first == last) continue;
+        const Footprint f = footprint(layout, b, row0, rows);
+        for (std::size_t q = first; q < last; q += kChunkPoints) {
+          spread_slab<Dim, W, Lanes>(pts, q, std::min(last, q + kChunkPoints), row0, rows, layout, poly, chunk.data());
+          merge_footprint(f, layout, chunk.data(), buffer.data(), correction.data());
+        }
+      }
+      for (std::size_t c = 0; c < cells; ++c) buffer[c] += correction[c];
+    } catch (...) {
+#if defined(_OPENMP)
+#pragma omp critical(freqmc_fast_error)
+#endif
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  fold_all<Dim>(buffers, layout, grid);
+}
+
+template <int Dim, int W = kMinWidth>
+void spread_dispatch(int width, const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout,
+                     const KernelPolynomials& poly, std::vector<SlabBuffers>& buffers, double* grid) {
+  if constexpr (W <= kMaxWidth) {
+    if (width == W) return spread_all<Dim, W>(pts, layout, poly, buffers, grid);
+    return spread_dispatch<Dim, W + 1>(width, pts, layout, poly, buffers, grid);
+  } else {
+    fail("kernel width ", width, " is outside [", kMinWidth, ", ", kMaxWidth, "]");
+  }
+}
+
+}  // namespace detail
+}  // namespace freqmc
