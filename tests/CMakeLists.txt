@@ -38,6 +38,21 @@ foreach(name IN LISTS FREQMC_TESTS)
   # Catch then exits 0: FAIL_REGULAR_EXPRESSION turns that into a failure.
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "No tests ran")
 endforeach()
+# Catch2 and freqmc.hpp, parsed once for the test executables that share their flags
+# (about half of each test's compile time). Not for those that define FREQMC_ASSERT
+# before any include (test_pixel_assert, the sampler battery) or have flags of their own
+# (test_determinism's OpenMP). FREQMC_TEST_PCH=OFF compiles every test from its sources.
+option(FREQMC_TEST_PCH "Share precompiled Catch2 and freqmc.hpp between the tests" ON)
+set(FREQMC_PCH_TESTS ${FREQMC_TESTS})
+list(REMOVE_ITEM FREQMC_PCH_TESTS test_pixel_assert)
+if(FREQMC_TEST_PCH)
+  add_library(freqmc_tests_pch OBJECT tools/pch.cpp)
+  target_link_libraries(freqmc_tests_pch PRIVATE freqmc::freqmc freqmc_project_options Catch2::Catch2)
+  target_precompile_headers(freqmc_tests_pch PRIVATE <catch2/catch.hpp> <freqmc/freqmc.hpp>)
+  foreach(name IN LISTS FREQMC_PCH_TESTS)
+    target_precompile_headers(${name} REUSE_FROM freqmc_tests_pch)
+  endforeach()
+endif()
 # Determinism in every calling context: built with OpenMP whenever the compiler has it
 # (whatever FREQMC_OPENMP says), so that the README's test command runs the team cases.
 if(TARGET freqmc::fftw)
@@ -59,6 +74,9 @@ if(TARGET freqmc::fftw)
     add_executable(${name} "${source}")
     target_link_libraries(${name} PRIVATE freqmc::fftw freqmc_project_options Catch2::Catch2WithMain)
     target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    if(FREQMC_TEST_PCH AND NOT name STREQUAL "test_battery_samplers")
+      target_precompile_headers(${name} REUSE_FROM freqmc_tests_pch)
+    endif()
     catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300 FAIL_REGULAR_EXPRESSION "No tests ran")
   endforeach()
 endif()

@@ -1,0 +1,3 @@
+// SPDX-License-Identifier: MIT
+// The host of the tests' shared precompiled header (tests/CMakeLists.txt): compiles
+// nothing of its own.
