@@ -36,7 +36,7 @@ class RandomStream {
 
   /// 64 random bits, value `index` ≤ max_index of the stream (unchecked, FREQMC_ASSERT:
   /// past max_index the counter wraps; checked_bits() throws instead).
-  std::uint64_t bits(std::uint64_t index) const noexcept {
+  std::uint64_t bits(std::uint64_t index) const FREQMC_NOEXCEPT {
     return detail::stream_bits(seed_, realization_, dimension_, domain_, index);
   }
 
@@ -47,7 +47,7 @@ class RandomStream {
   }
 
   /// A double uniform on [0, 1): the top 53 bits of `bits(index)` times 2^-53.
-  double uniform(std::uint64_t index) const noexcept { return detail::uniform_from_bits(bits(index)); }
+  double uniform(std::uint64_t index) const FREQMC_NOEXCEPT { return detail::uniform_from_bits(bits(index)); }
 
   std::uint64_t seed() const noexcept { return seed_; }
   std::uint64_t realization() const noexcept { return realization_; }

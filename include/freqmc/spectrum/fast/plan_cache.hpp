@@ -17,6 +17,7 @@
 #include <tuple>
 #include <vector>
 
+#include "freqmc/sequences/bits.hpp"
 #include "freqmc/spectrum/fast/plan.hpp"
 
 namespace freqmc {
@@ -47,10 +48,8 @@ inline std::size_t fast_plan_points(std::size_t n) noexcept {
 template <int Dim>
 std::shared_ptr<const FastSpectrum<Dim>> cached_fast_plan(const FrequencyGrid<Dim>& grid, double tol, std::size_t n) {
   FastPlanCache<Dim>& cache = FastPlanCache<Dim>::instance();
-  const std::size_t planned = fast_plan_points(n);
-  int log_n = 0;
-  while ((std::size_t{1} << log_n) < planned) ++log_n;
-  const auto key = std::make_tuple(grid.bound(), tol, log_n);
+  const std::size_t planned = fast_plan_points(n);  // a power of two
+  const auto key = std::make_tuple(grid.bound(), tol, trailing_zeros64(planned));
   {
     std::lock_guard<std::mutex> hold(cache.mutex);
     const auto it = cache.plans.find(key);
