@@ -26,11 +26,14 @@ endif()
 
 # Side by side with a peer's sampler (bench/compare_samplers.sh sets this).
 set(FREQMC_OPENQMC_DIR "" CACHE PATH "OpenQMC's source tree, for bench_sampler_peers (optional)")
+# Twice: for this CPU, and for generic x86-64 (what a distribution ships).
 if(FREQMC_OPENQMC_DIR)
-  add_executable(bench_sampler_peers peers/openqmc.cpp)
-  target_include_directories(bench_sampler_peers SYSTEM PRIVATE "${FREQMC_OPENQMC_DIR}/include")
-  target_link_libraries(bench_sampler_peers PRIVATE freqmc::freqmc benchmark::benchmark_main)
-  target_compile_options(bench_sampler_peers PRIVATE -O3 -march=native -DNDEBUG)
+  foreach(flavour native generic)
+    add_executable(bench_sampler_peers_${flavour} peers/openqmc.cpp)
+    target_include_directories(bench_sampler_peers_${flavour} SYSTEM PRIVATE "${FREQMC_OPENQMC_DIR}/include")
+    target_link_libraries(bench_sampler_peers_${flavour} PRIVATE freqmc::freqmc benchmark::benchmark_main)
+    target_compile_options(bench_sampler_peers_${flavour} PRIVATE -O3 -DNDEBUG $<$<STREQUAL:${flavour},native>:-march=native>)
+  endforeach()
 endif()
 
 if(TARGET freqmc::fftw)

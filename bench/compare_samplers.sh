@@ -1,24 +1,36 @@
 #!/bin/sh
 # SPDX-License-Identifier: MIT
-# freqmc's per-pixel Sobol' query beside OpenQMC's, in one binary and one run.
+# freqmc's per-pixel Sobol' query beside OpenQMC's, in one binary and one run, built
+# for this CPU (-march=native) and for generic x86-64 (no -march).
 #   bench/compare_samplers.sh [build directory]   (default build-peers)
-# Clones OpenQMC into bench/.peers/openqmc (once), configures freqmc with
-# FREQMC_OPENQMC_DIR, builds bench_sampler_peers and runs it; prints the ratio.
+# Clones OpenQMC into bench/.peers/openqmc (once; OPENQMC_GIT names another source),
+# configures freqmc with FREQMC_OPENQMC_DIR, builds bench_sampler_peers_{native,generic}
+# and runs them; prints the ratios, freqmc's time over OpenQMC's.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build-peers}
 peers="$here/.peers"
 if [ ! -d "$peers/openqmc" ]; then
   mkdir -p "$peers"
-  git clone --depth 1 https://github.com/AcademySoftwareFoundation/openqmc "$peers/openqmc"
+  git clone --depth 1 "${OPENQMC_GIT:-https://github.com/AcademySoftwareFoundation/openqmc}" "$peers/openqmc"
 fi
 cmake -S "$here/.." -B "$build" -DCMAKE_BUILD_TYPE=Release -DFREQMC_OPENQMC_DIR="$peers/openqmc" >/dev/null
-cmake --build "$build" --target bench_sampler_peers -j2
-"$build/bench/bench_sampler_peers" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
-  --benchmark_out="$build/sampler_peers.json" --benchmark_out_format=json
-python3 - "$build/sampler_peers.json" <<'PY'
+cmake --build "$build" --target bench_sampler_peers_native bench_sampler_peers_generic -j2
+grep -m1 'model name' /proc/cpuinfo 2>/dev/null || true
+for flavour in native generic; do
+  "$build/bench/bench_sampler_peers_$flavour" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_out="$build/sampler_peers_$flavour.json" --benchmark_out_format=json >/dev/null
+  python3 - "$build/sampler_peers_$flavour.json" "$flavour" <<'PY'
 import json, sys
-rows = {b["run_name"]: b["ns_per_value"] for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("aggregate_name") == "median"}
-f, o = rows["freqmc_sobol_owen"], rows["openqmc_sobol_owen"]
-print(f"Owen-scrambled Sobol' per value: freqmc {f:.2f} ns, OpenQMC {o:.2f} ns, ratio {f / o:.2f}")
+rows = {}
+for b in json.load(open(sys.argv[1]))["benchmarks"]:
+    if b.get("aggregate_name") == "median":
+        rows[b["run_name"]] = b.get("ns_per_value", b.get("ns_per_pair"))
+best = min(rows["openqmc_pairs"], rows["openqmc_draw4"])
+print(f"{sys.argv[2]:8s} ns per value: freqmc value() {rows['freqmc_values']:.2f}, pair() {rows['freqmc_pairs']:.2f}; "
+      f"OpenQMC drawSample<2> {rows['openqmc_pairs']:.2f}, <4> {rows['openqmc_draw4']:.2f}; "
+      f"ratio value() {rows['freqmc_values'] / best:.2f}, pair() {rows['freqmc_pairs'] / best:.2f}")
+print(f"{sys.argv[2]:8s} ns per isolated pair: freqmc {rows['freqmc_pair_isolated']:.1f}, "
+      f"OpenQMC {rows['openqmc_pair_isolated']:.1f}, ratio {rows['freqmc_pair_isolated'] / rows['openqmc_pair_isolated']:.2f}")
 PY
+done

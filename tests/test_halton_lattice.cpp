@@ -373,11 +373,11 @@ TEST_CASE("Halton patterns are progressive reproducible and checked", "[halton][
   CHECK(a.points() == b.points());
   CHECK(c.points() == a.points().leftCols(200));
   CHECK(a.points() != owen(500, 3).points());
-  // The generator's key: realization r of seed s is the pixel key hash_combine(s, r)
+  // The generator's key: realization r of seed s is the pixel key pixel_seed(s, r)
   // (sequences/seeding.hpp), hashed with each dimension inside the per-value function.
   for (std::size_t i = 0; i < 500; i += 37)
     for (int j = 0; j < 3; ++j)
-      CHECK(a.coordinate(j, i) == detail::halton_owen_value(i, 5 + j, detail::hash_combine(11, 2)));
+      CHECK(a.coordinate(j, i) == detail::halton_owen_value(i, 5 + j, detail::pixel_seed(11, 2)));
   // The unrandomized sequence ignores seed and realization.
   const patterns::Halton<2> plain{1, HaltonRandomization::none};
   CHECK(plain(64, 0).points() == patterns::Halton<2>{2, HaltonRandomization::none}(64, 9).points());

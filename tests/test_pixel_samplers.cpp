@@ -86,10 +86,12 @@ TEST_CASE("samplers are small trivially copyable objects", "[samplers]") {
   STATIC_REQUIRE(std::is_trivially_copyable_v<Pmj02Sampler>);
   STATIC_REQUIRE(std::is_trivially_copyable_v<HaltonSampler>);
   STATIC_REQUIRE(std::is_trivially_copyable_v<LatticeSampler>);
-  STATIC_REQUIRE(sizeof(Pmj02Sampler) <= 24);
-  STATIC_REQUIRE(sizeof(SobolSampler) <= 16);
-  STATIC_REQUIRE(sizeof(ZOrder<SobolSampler>) <= 32);
-  STATIC_REQUIRE(sizeof(StratifiedSampler) <= 24);
+  // The seed, its hash (the sampler key, so a query hashes only the pixel), the
+  // decorrelation and a setting or a table pointer: half a cache line at most.
+  STATIC_REQUIRE(sizeof(Pmj02Sampler) <= 32);
+  STATIC_REQUIRE(sizeof(SobolSampler) <= 24);
+  STATIC_REQUIRE(sizeof(ZOrder<SobolSampler>) <= 40);
+  STATIC_REQUIRE(sizeof(StratifiedSampler) <= 32);
 }
 
 TEST_CASE("every pair of a Sobol pixel is a (0 2)-sequence: its aligned blocks are nets", "[samplers][sobol][structure]") {

@@ -24,7 +24,11 @@ void halton_query_permutation(benchmark::State& s) {
 void lattice_query(benchmark::State& s) { renderer_loop(s, LatticeSampler(7)); }
 void stratified_query(benchmark::State& s) { renderer_loop(s, StratifiedSampler(4, 7)); }
 void independent_query(benchmark::State& s) { renderer_loop(s, IndependentSampler(7)); }
+void pmj02_pairs(benchmark::State& s) { pair_loop(s, Pmj02Sampler(7)); }
+void pmj02_pair_isolated(benchmark::State& s) { isolated_pairs(s, Pmj02Sampler(7)); }
 BENCHMARK(pmj02_query);
+BENCHMARK(pmj02_pairs);
+BENCHMARK(pmj02_pair_isolated);
 BENCHMARK(pmj02_query_isolated);
 BENCHMARK(pmj02_query_z_order);
 BENCHMARK(halton_query_owen);

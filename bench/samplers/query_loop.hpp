@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <freqmc/samplers/draws.hpp>
 #include <freqmc/samplers/pixel.hpp>
 
 #include <cstdint>
@@ -49,6 +50,46 @@ __attribute__((noinline)) double one_value(const Sampler& s, Pixel p, std::uint3
 template <class Sampler>
 void isolated_calls(benchmark::State& state, const Sampler& sampler) {
   pixel_loop(state, [&](Pixel p, std::uint32_t i, std::uint32_t d) { return one_value(sampler, p, i, d); });
+}
+
+// One pair per call of `pair(x, y, i, k)` over the loop's pixels, samples and pairs,
+// in ns per pair.
+template <class Pair>
+void pair_calls(benchmark::State& state, const Pair& pair) {
+  for (auto _ : state) {
+    double sum[8] = {};
+    for (std::uint32_t y = 0; y < 64; ++y)
+      for (std::uint32_t x = 0; x < 64; ++x)
+        for (std::uint32_t i = 0; i < 16; ++i)
+          for (std::uint32_t k = 0; k < 4; ++k) {
+            const auto q = pair(x, y, i, k);
+            sum[2 * k] += q.x;
+            sum[2 * k + 1] += q.y;
+          }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["ns_per_pair"] = benchmark::Counter(kValues / 2 * static_cast<double>(state.iterations()) * 1e-9,
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+// The loop drawing four 2-D pairs per sample: pair(pixel, i, k) for dimensions 2k,
+// 2k + 1 (ns per value: a pair counts two; and ns per pair).
+template <class Sampler>
+void pair_loop(benchmark::State& state, const Sampler& sampler) {
+  pair_calls(state, [&](std::uint32_t x, std::uint32_t y, std::uint32_t i, std::uint32_t k) {
+    return sampler.pair(Pixel::at(x, y), i, k);
+  });
+  per_value(state);
+}
+template <class Sampler>
+__attribute__((noinline)) freqmc::samplers::Point2<double> one_pair(const Sampler& s, Pixel p, std::uint32_t i,
+                                                                    std::uint32_t k) {
+  return s.pair(p, i, k);
+}
+template <class Sampler>
+void isolated_pairs(benchmark::State& state, const Sampler& sampler) {
+  pair_calls(state, [&](std::uint32_t x, std::uint32_t y, std::uint32_t i, std::uint32_t k) {
+    return one_pair(sampler, Pixel::at(x, y), i, k);
+  });
 }
 
 }  // namespace bench

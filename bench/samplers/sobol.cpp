@@ -60,6 +60,18 @@ BENCHMARK(sobol_query_owen_fast_pixel_sequence);
 void sobol_query_owen_fast_isolated(benchmark::State& state) { isolated_calls(state, SobolSampler(7)); }
 BENCHMARK(sobol_query_owen_fast_isolated);
 
+// Four 2-D pairs per sample (pair(): the pair's keys and shuffle once), in the loop and
+// one pair per non-inlined call; and floats (value_float, never 1).
+void sobol_pairs(benchmark::State& state) { pair_loop(state, SobolSampler(7)); }
+BENCHMARK(sobol_pairs);
+void sobol_pair_isolated(benchmark::State& state) { isolated_pairs(state, SobolSampler(7)); }
+BENCHMARK(sobol_pair_isolated);
+void sobol_query_float(benchmark::State& state) {
+  const SobolSampler sampler(7);
+  pixel_loop(state, [&](Pixel p, std::uint32_t i, std::uint32_t d) { return sampler.value_float(p, i, d); });
+}
+BENCHMARK(sobol_query_float);
+
 // Bulk: a 2-D pattern of 2^20 points.
 void sobol_bulk(benchmark::State& state, SobolRandomization randomization) {
   const std::size_t n = std::size_t{1} << 20;

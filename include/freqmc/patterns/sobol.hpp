@@ -4,7 +4,7 @@
 //
 // Realization r of seed s is keyed by the seeding function (sequences/seeding.hpp) as
 // pixel key r of SobolSampler(s): dimension d = first_dimension + j is scrambled with
-// pair_keys(base, ⌊d/2⌋).axis(d mod 2), base = pixel_seed(s, r), and every dimension's
+// axis_key(base, pair_seed(base, ⌊d/2⌋), d mod 2), base = pixel_seed(s, r), and every dimension's
 // index goes through the shuffle of pair ⌊first_dimension/2⌋ (Burley's: aligned
 // blocks onto aligned blocks, so that the pattern's first 2^m points are still a
 // (t, m, Dim)-net). So Sobol<2>{s}(N, r) is the first N samples of dimensions 0 and 1
@@ -61,18 +61,18 @@ struct Sobol {
   SamplingPattern<Dim> generate(std::size_t N, std::uint64_t realization) const {
     const auto& matrices = detail::sobol_matrices();
     const std::uint64_t base = detail::pixel_seed(seed, realization);
-    const std::uint32_t shuffle = detail::pair_keys(base, first_dimension / 2).shuffle();
+    const std::uint32_t shuffle = detail::pair_seed(base, first_dimension / 2);
     PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
     for (int j = 0; j < Dim; ++j) {
       const unsigned d = first_dimension + static_cast<unsigned>(j);
-      const std::uint64_t key = detail::pair_keys(base, d / 2).axis(d & 1u);
+      const std::uint32_t key = detail::axis_key(base, detail::pair_seed(base, d / 2), d & 1u);
       const auto& v = matrices.v[d];
       double* out = points.row(j).data();
       for (std::size_t i = 0; i < N; ++i) {
         const auto index = static_cast<std::uint32_t>(i);
         const std::uint32_t shuffled = R == SobolRandomization::none ? index : detail::shuffled_index(index, shuffle);
         const std::uint32_t reversed = detail::reverse_bits(detail::sobol_bits(shuffled, v));
-        out[i] = detail::unit_from_53_bits(detail::sobol_randomized<R>(reversed, key));
+        out[i] = detail::fraction_from_bits(detail::sobol_randomized<R>(reversed, key));
       }
     }
     return SamplingPattern<Dim>(std::move(points));

@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/samplers/draws.hpp"
 #include "freqmc/samplers/pixel.hpp"
 #include "freqmc/sequences/halton.hpp"
 #include "freqmc/sequences/lattice.hpp"
@@ -25,13 +26,13 @@
 namespace freqmc {
 namespace samplers {
 
-class HaltonSampler {
+class HaltonSampler : public PixelDraws<HaltonSampler> {
  public:
   using Randomization = HaltonRandomization;
 
   explicit HaltonSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble,
                          Randomization randomization = Randomization::owen)
-      : seed_(seed), decorrelation_(decorrelation), randomization_(randomization) {
+      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation), randomization_(randomization) {
     detail::check_decorrelation(decorrelation);
     detail::check_enum(randomization, 3, "the Halton randomization");
     if (randomization == Randomization::none && decorrelation != Decorrelation::shared)
@@ -41,7 +42,7 @@ class HaltonSampler {
   /// Sample `index` of `pixel`, coordinate `dimension` < 1024 (FREQMC_ASSERT), in [0, 1).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(dimension < detail::kHaltonDimensions);
-    const auto seeds = detail::pixel_seeds(seed_, decorrelation_, pixel.key);
+    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
     return detail::shift_value(detail::halton_value(index, dimension, randomization_, seeds.base), seeds.shift, dimension);
   }
 
@@ -55,24 +56,25 @@ class HaltonSampler {
 
  private:
   std::uint64_t seed_;
+  std::uint64_t key_;  // sampler_key(seed_)
   Decorrelation decorrelation_;
   Randomization randomization_;
 };
 
-class LatticeSampler {
+class LatticeSampler : public PixelDraws<LatticeSampler> {
  public:
   /// The shift is the lattice's randomization: `scramble` draws one per pixel,
   /// `shift` adds a per-pixel shift to the shared one (the same distribution), and
   /// `shared` shifts every pixel alike.
   explicit LatticeSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble)
-      : seed_(seed), decorrelation_(decorrelation) {
+      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
     detail::check_decorrelation(decorrelation);
   }
 
   /// Sample `index` of `pixel`, coordinate `dimension` < 3600 (FREQMC_ASSERT), in [0, 1).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(dimension < detail::kLatticeSequenceDimensions);
-    const auto seeds = detail::pixel_seeds(seed_, decorrelation_, pixel.key);
+    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
     return detail::shift_value(detail::lattice_sequence_value(index, dimension, seeds.base), seeds.shift, dimension);
   }
 
@@ -85,6 +87,7 @@ class LatticeSampler {
 
  private:
   std::uint64_t seed_;
+  std::uint64_t key_;  // sampler_key(seed_)
   Decorrelation decorrelation_;
 };
 

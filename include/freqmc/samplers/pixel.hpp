@@ -39,28 +39,14 @@
 #include <utility>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/samplers/draws.hpp"
+#include "freqmc/samplers/pixel_key.hpp"
 #include "freqmc/sequences/bits.hpp"
 #include "freqmc/sequences/hash.hpp"
 #include "freqmc/sequences/scramble.hpp"
 #include "freqmc/sequences/seeding.hpp"
 
 namespace freqmc {
-namespace samplers {
-
-/// A pixel: (x, y) packed into 64 bits, or any 64-bit key (a pixel index, a hash of a
-/// path vertex, …).
-struct Pixel {
-  std::uint64_t key = 0;
-
-  static constexpr Pixel at(std::uint32_t x, std::uint32_t y) noexcept {
-    return Pixel{std::uint64_t{x} | (std::uint64_t{y} << 32)};
-  }
-  static constexpr Pixel from_key(std::uint64_t key) noexcept { return Pixel{key}; }
-  constexpr std::uint32_t x() const noexcept { return static_cast<std::uint32_t>(key); }
-  constexpr std::uint32_t y() const noexcept { return static_cast<std::uint32_t>(key >> 32); }
-};
-
-}  // namespace samplers
 
 namespace detail {
 
@@ -102,7 +88,7 @@ namespace samplers {
 /// 2^(index_bits − log2 samples_per_pixel) pixels is one sequence with its own scramble
 /// (the tile's key is what the sampler hashes), so no two pixels share samples.
 template <class Sampler>
-class ZOrder {
+class ZOrder : public PixelDraws<ZOrder<Sampler>> {
   static_assert(::freqmc::detail::has_net_blocks<Sampler>::value,
                 "freqmc: ZOrder needs a base-2 sampler whose aligned power-of-two blocks of samples are nets "
                 "(aligned_blocks_are_nets: SobolSampler, Pmj02Sampler)");

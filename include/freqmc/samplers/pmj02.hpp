@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/samplers/draws.hpp"
 #include "freqmc/samplers/pixel.hpp"
 #include "freqmc/sequences/pmj.hpp"
 #include "freqmc/sequences/scramble.hpp"
@@ -61,13 +62,13 @@ inline const Pmj02SharedTable& pmj02_shared_table(int log2_count) {
 
 namespace samplers {
 
-class Pmj02Sampler {
+class Pmj02Sampler : public PixelDraws<Pmj02Sampler> {
  public:
   /// Up to 2^log2_samples samples per pixel (default 2^16; the table takes
   /// 16·2^log2_samples bytes, once per process).
   explicit Pmj02Sampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble,
                         int log2_samples = 16)
-      : seed_(seed), decorrelation_(decorrelation) {
+      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
     detail::check_decorrelation(decorrelation);
     if (log2_samples < 0 || log2_samples > 24)
       detail::fail("a PMJ02 sampler holds 2^0 to 2^24 samples per pixel; 2^", log2_samples, " asked for");
@@ -77,16 +78,23 @@ class Pmj02Sampler {
   /// Sample `index` < samples_per_pixel() (FREQMC_ASSERT) of `pixel`, coordinate
   /// `dimension`, in [0, 1).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+    return detail::fraction_from_bits(fixed(pixel, index, dimension));
+  }
+  /// The top 32 digits of value(): the scrambled table digits (plus the shift).
+  std::uint32_t value_bits(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+    return fixed(pixel, index, dimension).digits;
+  }
+  /// Dimensions 2·pair and 2·pair + 1, the pair's keys and shuffled index computed once:
+  /// the bits of the two value() calls. pair < 2^31 (FREQMC_ASSERT).
+  Point2<double> pair(Pixel pixel, std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(index < samples_per_pixel());
-    const auto seeds = detail::pixel_seeds(seed_, decorrelation_, pixel.key);
-    const detail::PairKeys keys = detail::pair_keys(seeds.base, dimension >> 1);
-    // Burley's shuffle within [0, 2^m): the nested scramble of the index's m digits.
-    const std::uint32_t j = detail::shuffled_index(index, keys.shuffle(), table_->log2_count);
-    const std::uint64_t fixed = table_->xy[2 * std::size_t{j} + (dimension & 1u)];
-    // Scramble the top 32 digits; the 21 below stay (the table's random offsets).
-    const auto digits = detail::owen_scramble_fast(static_cast<std::uint32_t>(fixed >> 21),
-                                                   static_cast<std::uint32_t>(keys.axis(dimension & 1u)));
-    return detail::shift_value(detail::fraction_from_bits(digits, fixed), seeds.shift, dimension);
+    FREQMC_ASSERT(pair < (1u << 31));
+    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
+    const std::uint32_t seed = detail::pair_seed(seeds.base, pair);
+    const std::uint32_t j = detail::shuffled_index(index, seed, table_->log2_count);
+    const std::uint32_t key = detail::axis_key(seeds.base, seed, 0);
+    return {detail::fraction_from_bits(coordinate(j, 0, key, seeds.shift, 2 * pair)),
+            detail::fraction_from_bits(coordinate(j, 1, detail::second_axis_key(key), seeds.shift, 2 * pair + 1))};
   }
 
   std::uint64_t samples_per_pixel() const noexcept { return std::uint64_t{1} << table_->log2_count; }
@@ -100,7 +108,26 @@ class Pmj02Sampler {
   Decorrelation decorrelation() const noexcept { return decorrelation_; }
 
  private:
+  // Sample `index`, coordinate `dimension`, as a 53-bit fraction.
+  detail::Fixed53 fixed(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+    FREQMC_ASSERT(index < samples_per_pixel());
+    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
+    const std::uint32_t seed = detail::pair_seed(seeds.base, dimension >> 1);
+    // Burley's shuffle within [0, 2^m): the nested scramble of the index's m digits.
+    const std::uint32_t j = detail::shuffled_index(index, seed, table_->log2_count);
+    return coordinate(j, dimension & 1u, detail::axis_key(seeds.base, seed, dimension & 1u), seeds.shift, dimension);
+  }
+  // Coordinate `axis` of table point j: its top 32 digits scrambled with `key` (the 21
+  // below stay: the table's random offsets), then the dimension's shift.
+  detail::Fixed53 coordinate(std::uint32_t j, std::uint32_t axis, std::uint32_t key, std::uint32_t shift_seed,
+                             std::uint32_t dimension) const FREQMC_NOEXCEPT {
+    const std::uint64_t fixed = table_->xy[2 * std::size_t{j} + axis];
+    const std::uint32_t digits = detail::owen_scramble_fast(static_cast<std::uint32_t>(fixed >> 21), key);
+    return {digits + detail::dimension_shift(shift_seed, dimension), static_cast<std::uint32_t>(fixed) & 0x1FFFFFu};
+  }
+
   std::uint64_t seed_;
+  std::uint64_t key_;  // sampler_key(seed_)
   Decorrelation decorrelation_;
   const detail::Pmj02SharedTable* table_ = nullptr;
 };

@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/samplers/draws.hpp"
 #include "freqmc/samplers/pixel.hpp"
 #include "freqmc/sequences/seeding.hpp"
 #include "freqmc/sequences/sobol.hpp"
@@ -29,13 +30,13 @@ using freqmc::SobolRandomization;
 /// SobolSampler is that one, and the others serve analyses (owen is the exact
 /// reference, 35× slower; digital_shift the cheap one; none the plain sequence).
 template <SobolRandomization R>
-class BasicSobolSampler {
+class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>> {
  public:
   static constexpr SobolRandomization randomization = R;
   class PixelSequence;
 
   explicit BasicSobolSampler(std::uint64_t seed = 0, Decorrelation decorrelation = default_decorrelation())
-      : seed_(seed), decorrelation_(decorrelation) {
+      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
     detail::check_decorrelation(decorrelation);
     if (R == SobolRandomization::none && decorrelation != Decorrelation::shared)
       detail::fail("a Sobol' sampler without randomization is one sequence for every pixel: use Decorrelation::shared");
@@ -48,10 +49,19 @@ class BasicSobolSampler {
 
   /// Sample `index` of `pixel`, coordinate `dimension`, in [0, 1); without
   /// randomization, dimension < 1024 (FREQMC_ASSERT; without assertions a larger one
-  /// reads dimension mod 1024). Branch-free: a renderer's loop
-  /// over dimensions vectorizes.
+  /// reads dimension mod 1024). Branch-free and in 32-bit arithmetic: a renderer's loop
+  /// over dimensions vectorizes (8 lanes on AVX2).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     return at(pixel).value(index, dimension);
+  }
+  /// The top 32 digits of value(): the scrambled Sobol' digits (plus the shift).
+  std::uint32_t value_bits(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+    return at(pixel).fixed(index, dimension).digits;
+  }
+  /// Dimensions 2·pair and 2·pair + 1, the pair's keys and shuffle computed once; the
+  /// same bits as two value() calls. pair < 2^31 (FREQMC_ASSERT).
+  Point2<double> pair(Pixel pixel, std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
+    return at(pixel).pair(index, pair);
   }
 
   std::uint64_t seed() const noexcept { return seed_; }
@@ -71,6 +81,7 @@ class BasicSobolSampler {
     return R == SobolRandomization::none ? Decorrelation::shared : Decorrelation::scramble;
   }
   std::uint64_t seed_;
+  std::uint64_t key_;  // sampler_key(seed_): the pixel is all a query hashes
   Decorrelation decorrelation_;
 };
 
@@ -78,39 +89,65 @@ template <SobolRandomization R>
 class BasicSobolSampler<R>::PixelSequence {
  public:
   double value(std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+    return detail::fraction_from_bits(fixed(index, dimension));
+  }
+
+  /// Sample `index`, coordinate `dimension`, as a 53-bit fraction.
+  detail::Fixed53 fixed(std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     if constexpr (R == SobolRandomization::none) {
       FREQMC_ASSERT(dimension < static_cast<std::uint32_t>(detail::kSobolDimensions));
       // Past the table (a build without assertions), dimension mod 1024: never memory
       // outside it.
       const std::uint32_t d = dimension % static_cast<std::uint32_t>(detail::kSobolDimensions);
-      return detail::fraction_from_bits(detail::sobol_bits(index, detail::sobol_matrices().v[d]), 0);
+      return {detail::sobol_bits(index, detail::sobol_matrices().v[d]), 0};
     } else {
       // The pair's keys (sequences/seeding.hpp): the index shuffled (Burley's shuffle),
       // then Sobol' dimension 0 or 1 at the shuffled index, in reversed digits (the
       // form the scramble takes: dimension 0 is reverse(j), so its reversed digits
-      // are j), randomized with the axis's key.
-      const detail::PairKeys keys = detail::pair_keys(base_, dimension >> 1);
-      const std::uint32_t j = detail::shuffled_index(index, keys.shuffle());
-      const bool second = (dimension & 1u) != 0;
-      const std::uint32_t reversed = second ? detail::sobol_second_dimension_reversed(j) : j;
-      const std::uint64_t fixed = detail::sobol_randomized<R>(reversed, keys.axis(dimension & 1u));
-      // The Cranley–Patterson shift, 0 unless Decorrelation::shift: added to the 53-bit
-      // fixed-point value mod 1, without a branch (which would keep loops scalar).
-      return detail::unit_from_53_bits(fixed + (detail::pixel_shift(shift_, dimension) >> 11));
+      // are j), randomized with the axis's key. All 32-bit lanes.
+      const std::uint32_t axis = dimension & 1u;
+      const std::uint32_t pair = detail::pair_seed(base_, dimension >> 1);
+      const std::uint32_t j = detail::shuffled_index(index, pair);
+      // Dimension 1 or 0, by a mask: a select can stay a branch and keep loops scalar.
+      const std::uint32_t reversed = j ^ ((detail::sobol_second_dimension_reversed(j) ^ j) & (0u - axis));
+      detail::Fixed53 x = detail::sobol_randomized<R>(reversed, detail::axis_key(base_, pair, axis));
+      // The Cranley–Patterson shift, 0 unless Decorrelation::shift: x + s·2^-32 mod 1
+      // on the digits, without a branch (which keeps some loops scalar).
+      x.digits += detail::dimension_shift(shift_, dimension);
+      return x;
+    }
+  }
+
+  /// Dimensions 2·pair and 2·pair + 1: the bits of value(index, 2·pair) and
+  /// value(index, 2·pair + 1), the pair's seed and the shuffled index computed once.
+  Point2<double> pair(std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
+    FREQMC_ASSERT(pair < (1u << 31));
+    if constexpr (R == SobolRandomization::none) {
+      return {value(index, 2 * pair), value(index, 2 * pair + 1)};
+    } else {
+      const std::uint32_t seed = detail::pair_seed(base_, pair);
+      detail::Fixed53 x{}, y{};
+      const std::uint32_t key = detail::axis_key(base_, seed, 0);
+      detail::sobol_pair<R>(index, seed, key, detail::second_axis_key(key), x, y);
+      if (shift_ != 0) {  // a pair draw is scalar code: a branch that skips two hashes
+        x.digits += detail::dimension_shift(shift_, 2 * pair);
+        y.digits += detail::dimension_shift(shift_, 2 * pair + 1);
+      }
+      return {detail::fraction_from_bits(x), detail::fraction_from_bits(y)};
     }
   }
 
  private:
   friend class BasicSobolSampler;
-  std::uint64_t base_ = 0;    // the seed pairs are drawn from
-  std::uint64_t shift_ = 0;  // per-pixel Cranley–Patterson shifts (0: none)
+  std::uint64_t base_ = 0;    // the pixel's key, the pairs' keys are drawn from
+  std::uint32_t shift_ = 0;  // the seed of its Cranley–Patterson shifts (0: none)
 };
 
 // Without branches, so that value() stays branch-free and vectorizable.
 template <SobolRandomization R>
 typename BasicSobolSampler<R>::PixelSequence BasicSobolSampler<R>::at(Pixel pixel) const noexcept {
   PixelSequence s;
-  const auto seeds = detail::pixel_seeds(seed_, decorrelation_, pixel.key);
+  const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
   s.base_ = seeds.base;
   s.shift_ = seeds.shift;
   return s;

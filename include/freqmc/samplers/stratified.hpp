@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/samplers/draws.hpp"
 #include "freqmc/samplers/pixel.hpp"
 #include "freqmc/sequences/cell.hpp"
 #include "freqmc/sequences/permutation.hpp"
@@ -24,15 +25,15 @@ namespace freqmc {
 namespace samplers {
 
 /// Independent uniform values: plain Monte Carlo through the query API.
-class IndependentSampler {
+class IndependentSampler : public PixelDraws<IndependentSampler> {
  public:
   explicit IndependentSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble)
-      : seed_(seed), decorrelation_(decorrelation) {
+      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
     detail::check_decorrelation(decorrelation);
   }
 
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const noexcept {
-    const auto seeds = detail::pixel_seeds(seed_, decorrelation_, pixel.key);
+    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
     const double u = detail::uniform_from_bits(detail::stream_bits(seeds.base, 0, dimension, StreamDomain::pattern, index));
     return detail::shift_value(u, seeds.shift, dimension);
   }
@@ -46,15 +47,16 @@ class IndependentSampler {
 
  private:
   std::uint64_t seed_;
+  std::uint64_t key_;  // sampler_key(seed_)
   Decorrelation decorrelation_;
 };
 
 /// Jittered samples: n × n strata per dimension pair, samples_per_pixel = n².
-class StratifiedSampler {
+class StratifiedSampler : public PixelDraws<StratifiedSampler> {
  public:
   StratifiedSampler(std::uint32_t strata_per_axis, std::uint64_t seed = 0,
                     Decorrelation decorrelation = Decorrelation::scramble)
-      : n_(strata_per_axis), seed_(seed), decorrelation_(decorrelation) {
+      : n_(strata_per_axis), seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
     detail::check_decorrelation(decorrelation);
     if (n_ == 0 || n_ > 65535) detail::fail("a stratified sampler needs 1 to 65535 strata per axis; got ", n_);
   }
@@ -64,9 +66,9 @@ class StratifiedSampler {
   /// (sequences/seeding.hpp), the offsets drawn from the pixel's stream of `dimension`.
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(index < samples_per_pixel());
-    const auto seeds = detail::pixel_seeds(seed_, decorrelation_, pixel.key);
+    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
     const std::uint32_t stratum =
-        detail::permute(index, n_ * n_, detail::pair_keys(seeds.base, dimension >> 1).pair);
+        detail::permute(index, n_ * n_, detail::pair_keys(seeds.base, dimension >> 1).wide());
     const std::uint32_t cell = (dimension & 1u) ? stratum / n_ : stratum % n_;
     const double u = detail::uniform_from_bits(detail::stream_bits(seeds.base, 0, dimension, StreamDomain::pattern, index));
     const double x = detail::inside_stratum(cell, u, n_);
@@ -89,6 +91,7 @@ class StratifiedSampler {
  private:
   std::uint32_t n_;
   std::uint64_t seed_;
+  std::uint64_t key_;  // sampler_key(seed_)
   Decorrelation decorrelation_;
 };
 

@@ -4,21 +4,31 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 #include "freqmc/sequences/config.hpp"
 
 namespace freqmc {
 namespace detail {
 
-/// The bits of x in reverse order.
+/// The bits of x in reverse order. Written so that compilers vectorize it on every
+/// x86 level: the byte swap is an instruction (pshufb) from SSSE3 on; below that the
+/// five swaps (which commute) are interleaved so that no byte swap is recognized, which
+/// SSE2 has no vector form of.
 FREQMC_HOST_DEVICE inline std::uint32_t reverse_bits(std::uint32_t x) noexcept {
 #if defined(__clang__) && __has_builtin(__builtin_bitreverse32)
   return __builtin_bitreverse32(x);
-#else
+#elif (defined(__GNUC__) && (defined(__SSSE3__) || !(defined(__x86_64__) || defined(__i386__))))
   x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
   x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
   x = ((x >> 4) & 0x0F0F0F0Fu) | ((x & 0x0F0F0F0Fu) << 4);
   return __builtin_bswap32(x);
+#else
+  x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+  x = ((x >> 8) & 0x00FF00FFu) | ((x & 0x00FF00FFu) << 8);
+  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  x = (x >> 16) | (x << 16);
+  return ((x >> 4) & 0x0F0F0F0Fu) | ((x & 0x0F0F0F0Fu) << 4);
 #endif
 }
 
@@ -94,10 +104,41 @@ FREQMC_HOST_DEVICE constexpr double unit_from_53_bits(std::uint64_t bits) noexce
   return static_cast<double>(bits & ((std::uint64_t{1} << 53) - 1)) * 0x1.0p-53;
 }
 
+/// A 53-bit fraction as its top 32 digits and the 21 below: the value
+/// (digits·2^21 + low)·2^-53 ∈ [0, 1). What the base-2 samplers compute, in 32-bit lanes.
+struct Fixed53 {
+  std::uint32_t digits;
+  std::uint32_t low;  ///< < 2^21
+};
+
 /// A double in [0, 1) whose top 32 bits are `digits` and whose next 21 bits are
-/// `low` (< 2^21): exactly representable.
-FREQMC_HOST_DEVICE constexpr double fraction_from_bits(std::uint32_t digits, std::uint64_t low) noexcept {
-  return static_cast<double>((std::uint64_t{digits} << 21) | (low & 0x1FFFFFu)) * 0x1.0p-53;
+/// `low` (< 2^21; higher bits ignored): exactly (digits·2^21 + low)·2^-53, without a
+/// 64-bit integer conversion (which has no vector instruction before AVX-512DQ):
+/// 1 + m·2^-52 is built from its bits with m the top 52 of the 53 digits, 1 is
+/// subtracted (exact, Sterbenz), and the last digit added as 0 or 2^-53 (exact: the
+/// sum has 53 significant bits).
+FREQMC_HOST_DEVICE inline double fraction_from_bits(std::uint32_t digits, std::uint32_t low) noexcept {
+  low &= 0x1FFFFFu;
+  const std::uint64_t one_plus = 0x3FF0000000000000ull | (std::uint64_t{digits} << 20) | (low >> 1);
+  const std::uint64_t last = (0 - std::uint64_t{low & 1u}) & 0x3CA0000000000000ull;  // 0 or 2^-53
+  double a = 0, b = 0;
+  std::memcpy(&a, &one_plus, sizeof a);
+  std::memcpy(&b, &last, sizeof b);
+  return (a - 1.0) + b;
+}
+FREQMC_HOST_DEVICE inline double fraction_from_bits(Fixed53 x) noexcept { return fraction_from_bits(x.digits, x.low); }
+
+/// The float nearest x ∈ [0, 1), except that it is never 1: float(x) rounds to 1.0f
+/// for x ≥ 1 − 2^-25, and those give the largest float below 1 (a min, no branch).
+FREQMC_HOST_DEVICE inline float float_below_one(double x) noexcept {
+  const float f = static_cast<float>(x);
+  return f < 0x1.FFFFFEp-1f ? f : 0x1.FFFFFEp-1f;
+}
+
+/// The top 32 binary digits of x ∈ [0, 1): ⌊x·2^32⌋ (exact: a scaling by a power of
+/// two, then truncation).
+FREQMC_HOST_DEVICE constexpr std::uint32_t digits_of_unit(double x) noexcept {
+  return static_cast<std::uint32_t>(x * 0x1.0p32);
 }
 
 }  // namespace detail

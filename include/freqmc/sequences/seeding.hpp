@@ -8,11 +8,18 @@
 // patterns::Sobol<2>{seed}(N, r) is the first N samples of pixel key r of
 // SobolSampler(seed), bit for bit, and likewise for Halton, the lattice sequence and
 // independent samples.
-//   pixel key    base = hash(seed, pixel) under scramble; one key for all pixels under
-//                shared and shift (then a per-pixel shift seed besides);
-//   pair key     pair = mix64(base + (p + 1)·γ) for dimension pair p (γ the golden
-//                ratio's 64-bit Weyl increment): its high half shuffles the index
-//                (Burley's shuffle), its low half keys axis 0, pair·c axis 1.
+//   sampler key  k = mix64(seed ⊕ c), once per sampler;
+//   pixel key    base = mix64(k + pixel·γ) under scramble (SplitMix64's step: the
+//                pixel as the counter; γ the golden ratio's 64-bit Weyl increment);
+//                the sampler key k itself for all pixels under shared and shift, with
+//                a per-pixel 32-bit shift seed besides;
+//   pair keys    from the 32-bit halves of base, in 32-bit arithmetic (what vectorizes
+//                on every CPU): pair p's seed s_p = mix32(lo + (p + 1)·γ32) shuffles
+//                the index (Burley's shuffle), axis 0's key mix32(s_p ⊕ hi) scrambles
+//                coordinate 2p, and that key times an odd c32 coordinate 2p + 1 (one
+//                multiply: a pair draw hashes twice, not three times);
+//   shifts       dimension d's Cranley–Patterson shift, mix32(shift seed ⊕ (d + 1)·c32)
+//                as a 32-bit fraction, and none when the shift seed is 0.
 #pragma once
 
 #include <cstdint>
@@ -34,55 +41,91 @@ enum class Decorrelation {
 
 namespace detail {
 
-/// The key of pixel `pixel` under sampler seed `seed` (the whole 64-bit key is hashed).
+/// A sampler's key: its seed hashed once (samplers keep it, so that a query hashes the
+/// pixel only).
+FREQMC_HOST_DEVICE constexpr std::uint64_t sampler_key(std::uint64_t seed) noexcept {
+  return mix64(seed ^ 0x94D049BB133111EBull);
+}
+
+/// The key of pixel `pixel` of the sampler whose key is `key` (the whole 64-bit pixel
+/// key is hashed).
+FREQMC_HOST_DEVICE constexpr std::uint64_t keyed_pixel_seed(std::uint64_t key, std::uint64_t pixel) noexcept {
+  return mix64(key + pixel * 0x9E3779B97F4A7C15ull);
+}
+
+/// The key of pixel (or realization) `pixel` under sampler seed `seed`.
 FREQMC_HOST_DEVICE constexpr std::uint64_t pixel_seed(std::uint64_t seed, std::uint64_t pixel) noexcept {
-  return hash_combine(seed, pixel);
+  return keyed_pixel_seed(sampler_key(seed), pixel);
 }
 
 /// The seed of a pixel's values under a decorrelation: its own (scramble), or the
-/// sampler's (shared, shift); and, for shift, the seed of its shifts (0 otherwise).
+/// sampler's (shared, shift); and, for shift, the seed of its shifts (odd, so never 0;
+/// 0 otherwise). Branch-free.
 struct PixelSeeds {
   std::uint64_t base;
-  std::uint64_t shift;
+  std::uint32_t shift;
 };
+FREQMC_HOST_DEVICE constexpr PixelSeeds keyed_pixel_seeds(std::uint64_t key, samplers::Decorrelation decorrelation,
+                                                          std::uint64_t pixel) noexcept {
+  // Masks rather than selects: a 64-bit select has no vector form before SSE4.1, and
+  // would keep a renderer's loop that inlines this scalar on generic x86-64.
+  const std::uint64_t own = keyed_pixel_seed(key, pixel);
+  const std::uint64_t mine = 0 - std::uint64_t{decorrelation == samplers::Decorrelation::scramble};
+  const std::uint32_t shifted = 0u - std::uint32_t{decorrelation == samplers::Decorrelation::shift};
+  return {(own & mine) | (key & ~mine), (static_cast<std::uint32_t>(own >> 32) | 1u) & shifted};
+}
 FREQMC_HOST_DEVICE constexpr PixelSeeds pixel_seeds(std::uint64_t seed, samplers::Decorrelation decorrelation,
                                                     std::uint64_t pixel) noexcept {
-  const std::uint64_t own = pixel_seed(seed, pixel);
-  return {decorrelation == samplers::Decorrelation::scramble ? own : mix64(seed ^ 0x94D049BB133111EBull),
-          decorrelation == samplers::Decorrelation::shift ? (own ^ 0x2545F4914F6CDD1Dull) | 1u : 0};
+  return keyed_pixel_seeds(sampler_key(seed), decorrelation, pixel);
 }
 
-/// The keys of dimension pair `pair` of a pixel whose seed is `base` (see the file
-/// comment): the index shuffle, and the scramble of each axis.
+/// The seed of dimension pair `pair` of a pixel whose key is `base`: what shuffles the
+/// index, and what the axes' keys derive from.
+FREQMC_HOST_DEVICE constexpr std::uint32_t pair_seed(std::uint64_t base, std::uint32_t pair) noexcept {
+  return mix32(static_cast<std::uint32_t>(base) + (pair + 1u) * 0x9E3779B9u);
+}
+
+/// The key of axis `axis` (0 or 1) of the pair whose seed is `pair_seed`: a hash for
+/// axis 0, its product with an odd constant (a bijection) for axis 1, written with one
+/// multiply per lane so that a loop over dimensions stays one vector expression.
+FREQMC_HOST_DEVICE constexpr std::uint32_t axis_key(std::uint64_t base, std::uint32_t pair_seed, std::uint32_t axis) noexcept {
+  return mix32(pair_seed ^ static_cast<std::uint32_t>(base >> 32)) * (1u + axis * (0x85EBCA6Bu - 1u));
+}
+FREQMC_HOST_DEVICE constexpr std::uint32_t second_axis_key(std::uint32_t first_axis_key) noexcept {
+  return first_axis_key * 0x85EBCA6Bu;
+}
+
+/// The three keys of a pair at once (what a pair draw computes).
 struct PairKeys {
-  std::uint64_t pair;
-  FREQMC_HOST_DEVICE constexpr std::uint32_t shuffle() const noexcept { return static_cast<std::uint32_t>(pair >> 32); }
-  FREQMC_HOST_DEVICE constexpr std::uint64_t axis(std::uint32_t a) const noexcept {
-    return a != 0 ? pair * 0xD6E8FEB86659FD93ull : pair;
+  std::uint32_t shuffle;
+  std::uint32_t axis[2];
+  /// The three as one 64-bit seed, for permutations that take one (stratified).
+  FREQMC_HOST_DEVICE constexpr std::uint64_t wide() const noexcept {
+    return (std::uint64_t{axis[0]} << 32 | axis[1]) ^ shuffle;
   }
 };
 FREQMC_HOST_DEVICE constexpr PairKeys pair_keys(std::uint64_t base, std::uint32_t pair) noexcept {
-  return {mix64(base + (std::uint64_t{pair} + 1) * 0x9E3779B97F4A7C15ull)};
+  const std::uint32_t s = pair_seed(base, pair);
+  const std::uint32_t first = axis_key(base, s, 0);
+  return {s, {first, second_axis_key(first)}};
 }
 
-/// x + Δ mod 1 for x = a·2^-53 and Δ = the top 53 bits of `shift`: exact. Any other
-/// x ∈ [0, 1) is first truncated to a = ⌊x·2^53⌋ (x·2^53 is exact, a scaling by a power
-/// of two, and no addition follows it, so no contraction can change a).
-FREQMC_HOST_DEVICE constexpr double shift_mod_one(double x, std::uint64_t shift) noexcept {
+/// The Cranley–Patterson shift of dimension `dimension` of a pixel whose shift seed is
+/// `shift_seed`, as a 32-bit fraction; 0 for seed 0 (no shift), without a branch.
+FREQMC_HOST_DEVICE constexpr std::uint32_t dimension_shift(std::uint32_t shift_seed, std::uint32_t dimension) noexcept {
+  return mix32(shift_seed ^ (dimension + 1u) * 0xC2B2AE35u) & (0u - std::uint32_t{shift_seed != 0});
+}
+
+/// x + s·2^-32 mod 1 for x = a·2^-53 and s the 32-bit shift: exact. Any other x ∈ [0, 1)
+/// is first truncated to a = ⌊x·2^53⌋ (a scaling by a power of two: exact).
+FREQMC_HOST_DEVICE constexpr double shift_mod_one(double x, std::uint32_t shift) noexcept {
   const auto a = static_cast<std::uint64_t>(x * 0x1.0p53);
-  return static_cast<double>((a + (shift >> 11)) & ((std::uint64_t{1} << 53) - 1)) * 0x1.0p-53;
+  return static_cast<double>((a + (std::uint64_t{shift} << 21)) & ((std::uint64_t{1} << 53) - 1)) * 0x1.0p-53;
 }
 
-/// The Cranley–Patterson shift (a 64-bit fraction) of one dimension of a pixel whose
-/// shift seed is `shift_seed`; 0 for seed 0 (no shift), without a branch.
-FREQMC_HOST_DEVICE constexpr std::uint64_t pixel_shift(std::uint64_t shift_seed, std::uint32_t dimension) noexcept {
-  return mix64(shift_seed + (std::uint64_t{dimension} + 1) * 0xBF58476D1CE4E5B9ull) &
-         (0 - std::uint64_t{shift_seed != 0});
-}
-
-/// x + the shift of (seeds, dimension) mod 1, or x when seeds.shift is 0.
-FREQMC_HOST_DEVICE constexpr double shift_value(double x, std::uint64_t shift_seed, std::uint32_t dimension) noexcept {
-  return shift_seed == 0 ? x : shift_mod_one(x, pixel_shift(shift_seed, dimension));
+/// x + the shift of (shift seed, dimension) mod 1, or x when the shift seed is 0.
+FREQMC_HOST_DEVICE constexpr double shift_value(double x, std::uint32_t shift_seed, std::uint32_t dimension) noexcept {
+  return shift_seed == 0 ? x : shift_mod_one(x, dimension_shift(shift_seed, dimension));
 }
 
 }  // namespace detail

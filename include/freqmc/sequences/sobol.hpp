@@ -91,30 +91,37 @@ FREQMC_HOST_DEVICE constexpr std::uint32_t sobol_second_dimension_reversed(std::
   return j;
 }
 
-/// A randomized coordinate as a 53-bit fixed-point fraction (value·2^53), from the
+/// A randomized coordinate as a 53-bit fraction (bits.hpp's Fixed53), from the
 /// coordinate's 32 digits in reversed order (`reversed` = reverse_bits(x): the form the
 /// hash-based scramble works on; Sobol' dimension 0 at j is reverse(j), so its reversed
-/// digits are j itself) and its 64-bit key. The 21 digits below 2^-32 come from the
-/// same key: a hash of the scrambled digits (owen_fast), of the node under the leaf
-/// (owen), the key's own bits (digital shift), zeros (none).
+/// digits are j itself) and its 32-bit key (seeding.hpp's axis_key). The 21 digits
+/// below 2^-32 come from the same key: a hash of the scrambled digits (owen_fast), of
+/// the node under the leaf (owen), the key's own bits (digital shift), zeros (none).
+/// All in 32-bit arithmetic but for the exact reference (owen).
 template <SobolRandomization R>
-FREQMC_HOST_DEVICE inline std::uint64_t sobol_randomized(std::uint32_t reversed, std::uint64_t key) noexcept {
-  std::uint32_t digits = 0;
-  std::uint64_t low = 0;
+FREQMC_HOST_DEVICE inline Fixed53 sobol_randomized(std::uint32_t reversed, std::uint32_t key) noexcept {
   if constexpr (R == SobolRandomization::owen_fast) {
-    digits = reverse_bits(laine_karras_permutation(reversed, static_cast<std::uint32_t>(key)));
-    low = ((std::uint64_t{digits} ^ key) * 0x9E3779B97F4A7C15ull) >> 43;
+    const std::uint32_t digits = reverse_bits(laine_karras_permutation(reversed, key));
+    return {digits, ((digits ^ key) * 0x9E3779B9u) >> 11};
   } else if constexpr (R == SobolRandomization::owen) {
     const std::uint32_t x = reverse_bits(reversed);
-    digits = owen_scramble_exact(x, key);
-    low = scrambled_low_digits(x, key);
+    return {owen_scramble_exact(x, key), static_cast<std::uint32_t>(scrambled_low_digits(x, key))};
   } else if constexpr (R == SobolRandomization::digital_shift) {
-    digits = reverse_bits(reversed) ^ static_cast<std::uint32_t>(key >> 32);
-    low = key;
+    return {reverse_bits(reversed) ^ key, (key * 0x9E3779B9u) >> 11};
   } else {
-    digits = reverse_bits(reversed);
+    return {reverse_bits(reversed), 0};
   }
-  return (std::uint64_t{digits} << 21) | (low & 0x1FFFFFu);
+}
+
+/// Point `index` of Sobol' dimensions (0, 1), under the pair's shuffle `shuffle`
+/// (Burley's: the nested scramble of the index) and the axes' keys: one pair draw,
+/// its index shuffled once.
+template <SobolRandomization R>
+FREQMC_HOST_DEVICE inline void sobol_pair(std::uint32_t index, std::uint32_t shuffle, std::uint32_t key0,
+                                          std::uint32_t key1, Fixed53& x, Fixed53& y) noexcept {
+  const std::uint32_t j = R == SobolRandomization::none ? index : shuffled_index(index, shuffle);
+  x = sobol_randomized<R>(j, key0);
+  y = sobol_randomized<R>(sobol_second_dimension_reversed(j), key1);
 }
 
 }  // namespace detail
