@@ -18,6 +18,9 @@
 #include <complex>
 #include <cstdio>
 #include <limits>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <string>
 #include <thread>
 #include <vector>
@@ -361,29 +364,70 @@ TEST_CASE("the fast evaluator refuses grids beyond FFTW's sizes or the machine's
   CHECK_THROWS_WITH(FastSpectrum<3>(FrequencyGrid<3>(100000), 1e-6, 1000), Contains("memory"));
 }
 
-template <int Dim>
-void check_memory_estimate(std::int64_t n, int W) {
-  // What the estimate must cover: the fine grid, its r2c transform, three buffers per slab.
-  const int lanes = (W + 3) / 4 * 4;
-  const detail::SpreadLayout<Dim> layout(n, W, lanes);
-  double slabs = 0.0;
-  for (std::int64_t s = 0; s < layout.slabs; ++s)
-    slabs += 3.0 * static_cast<double>(layout.slab_rows(s) * layout.row_cells() + lanes) * 8.0;
-  const double grid = std::pow(static_cast<double>(n), Dim) * 8.0 +
-                      std::pow(static_cast<double>(n), Dim - 1) * static_cast<double>(n / 2 + 1) * 16.0;
-  INFO(Dim << "-D, n = " << n << ", W = " << W);
-  CHECK(detail::fast_memory_bytes(Dim, n, W) >= grid + slabs);
-  CHECK(detail::fast_memory_bytes(Dim, n, W) <= 2.0 * (grid + slabs));  // and not wildly above
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define FREQMC_TEST_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define FREQMC_TEST_SANITIZED 1
+#endif
+#endif
+
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33)) && !defined(FREQMC_TEST_SANITIZED)
+// The heap in use (glibc: every arena's allocated chunks, and the mmap'ed blocks).
+double heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks) + static_cast<double>(m.hblkhd);
 }
 
-TEST_CASE("the fast evaluator's memory estimate covers its buffers", "[fast]") {
-  for (int W : {detail::kMinWidth, 7, 12, detail::kMaxWidth})
-    for (std::int64_t n : {32, 100, 1000, 4096}) {
-      check_memory_estimate<1>(n * 50, W);
-      check_memory_estimate<2>(n, W);
-      if (n <= 1000) check_memory_estimate<3>(n, W);
-    }
+// What one evaluation leaves allocated in a plan's workspace pool (the fine grid, its
+// transform, the slab buffers, the sorted copy of the pattern), measured on the heap,
+// against fast_memory_bytes (which leaves out the sorted copy: N records of Dim + 1
+// doubles and a 4-byte bucket index).
+template <int Dim>
+void check_memory_estimate(std::int64_t K, double tol, std::size_t N, bool crowded) {
+  const auto p = patterns::Poisson<Dim>{3}(N, 0);
+  const FastSpectrum<Dim> plan(FrequencyGrid<Dim>(K), tol, N);
+#if defined(_OPENMP)
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);  // one arena's worth of scratch, no other thread's caches
+#endif
+  const double before = heap_in_use();
+  { const Spectrum<Dim> s = plan(p); }
+  // The sorted copy: N records and bucket indices, and one offset per bucket.
+  const int W = plan.width();
+  const double buckets = static_cast<double>(detail::SpreadLayout<Dim>(plan.fine_size(), W, (W + 3) / 4 * 4).buckets);
+  const double sorted = static_cast<double>(N) * (8.0 * (Dim + 1) + 4.0) + 8.0 * (buckets + 1.0);
+  const double held = heap_in_use() - before - sorted;
+#if defined(_OPENMP)
+  omp_set_num_threads(threads);
+#endif
+  const double estimate = detail::fast_memory_bytes(Dim, plan.fine_size(), plan.width());
+  INFO(Dim << "-D, K = " << K << ", tol = " << tol << ", N = " << N << ": held " << held << " B, estimate " << estimate);
+  // An upper bound (what the refusal of large grids relies on): the estimate counts the
+  // grid, its transform and three buffers per slab; the heap adds to each allocation its
+  // header and alignment (≤ 64 bytes with fftw_malloc's), over ≤ 3·16 slab buffers, the
+  // two FFT arrays and the sorted copy's five vectors.
+  CHECK(held <= estimate + 64.0 * (3 * 16 + 7));
+  // Not far above: every slab has its sum buffer, so held ≥ grid + one buffer per slab
+  // and the estimate ≤ 3·held; when every slab is crowded all three buffers exist and
+  // the estimate is what is held, to the allocator's headers and the bucket offsets
+  // (one 8-byte word per bucket, < 0.5 %).
+  CHECK(estimate <= 3.0 * held);
+  if (crowded) CHECK(std::abs(estimate - held) <= 0.005 * held);
 }
+
+TEST_CASE("the fast evaluator's memory estimate bounds what an evaluation allocates", "[fast][memory]") {
+  check_memory_estimate<1>(100000, 1e-6, 10, false);
+  check_memory_estimate<1>(3000, 1e-12, 1000000, false);
+  check_memory_estimate<2>(256, 1e-6, 10, false);
+  check_memory_estimate<2>(256, 1e-6, 1000000, false);
+  // 2·10^6 points on a 630² fine grid: every slab is crowded (its busiest bucket times
+  // the buckets a cell sees exceeds kPlainContributions).
+  check_memory_estimate<2>(100, 1e-12, 2000000, true);
+  check_memory_estimate<3>(32, 1e-6, 10, false);
+  check_memory_estimate<3>(20, 1e-12, 200000, false);
+}
+#endif
 
 TEST_CASE("fast_spectrum caches its plans until cleared", "[fast]") {
   const auto p = patterns::Poisson<2>{5}(3000, 0);
