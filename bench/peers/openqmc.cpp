@@ -37,12 +37,18 @@ BENCHMARK(freqmc_pair_isolated);
 // OpenQMC's API draws a domain (up to 4 dimensions) from a sampler made per pixel and
 // sample index: `draw(sampler, sum)` adds one sample's 8 dimensions to sum.
 template <class Draw>
+__attribute__((noinline)) void openqmc_frame(const Draw& draw, double* out) {
+  double sum[8] = {};
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      for (int i = 0; i < 16; ++i) draw(oqmc::SobolSampler(x, y, 0, i, nullptr), sum);
+  for (int d = 0; d < 8; ++d) out[d] = sum[d];
+}
+template <class Draw>
 void openqmc_loop(benchmark::State& state, const Draw& draw) {
   for (auto _ : state) {
-    double sum[8] = {};
-    for (int y = 0; y < 64; ++y)
-      for (int x = 0; x < 64; ++x)
-        for (int i = 0; i < 16; ++i) draw(oqmc::SobolSampler(x, y, 0, i, nullptr), sum);
+    double sum[8];
+    openqmc_frame(draw, sum);
     benchmark::DoNotOptimize(sum);
   }
   per_value(state);

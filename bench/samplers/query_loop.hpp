@@ -23,14 +23,22 @@ inline void per_value(benchmark::State& state) {
 // A renderer's loop: 64 × 64 pixels, 16 samples each, 8 dimensions per sample (pixel
 // position, lens, time, light…), dimension innermost, `query(pixel, i, d)` per value.
 // Eight accumulators (one per dimension) so that the sum's latency is not what is timed.
+// The frame is a function of its own (as a renderer's tile loop is), outside the
+// benchmark's timing loop and its barriers.
+template <class Query>
+__attribute__((noinline)) void frame(const Query& query, double* out) {
+  double sum[8] = {};
+  for (std::uint32_t y = 0; y < 64; ++y)
+    for (std::uint32_t x = 0; x < 64; ++x)
+      for (std::uint32_t i = 0; i < 16; ++i)
+        for (std::uint32_t d = 0; d < 8; ++d) sum[d] += query(Pixel::at(x, y), i, d);
+  for (int d = 0; d < 8; ++d) out[d] = sum[d];
+}
 template <class Query>
 void pixel_loop(benchmark::State& state, const Query& query) {
   for (auto _ : state) {
-    double sum[8] = {};
-    for (std::uint32_t y = 0; y < 64; ++y)
-      for (std::uint32_t x = 0; x < 64; ++x)
-        for (std::uint32_t i = 0; i < 16; ++i)
-          for (std::uint32_t d = 0; d < 8; ++d) sum[d] += query(Pixel::at(x, y), i, d);
+    double sum[8];
+    frame(query, sum);
     benchmark::DoNotOptimize(sum);
   }
   per_value(state);
@@ -55,17 +63,23 @@ void isolated_calls(benchmark::State& state, const Sampler& sampler) {
 // One pair per call of `pair(x, y, i, k)` over the loop's pixels, samples and pairs,
 // in ns per pair.
 template <class Pair>
+__attribute__((noinline)) void pair_frame(const Pair& pair, double* out) {
+  double sum[8] = {};
+  for (std::uint32_t y = 0; y < 64; ++y)
+    for (std::uint32_t x = 0; x < 64; ++x)
+      for (std::uint32_t i = 0; i < 16; ++i)
+        for (std::uint32_t k = 0; k < 4; ++k) {
+          const auto q = pair(x, y, i, k);
+          sum[2 * k] += q.x;
+          sum[2 * k + 1] += q.y;
+        }
+  for (int d = 0; d < 8; ++d) out[d] = sum[d];
+}
+template <class Pair>
 void pair_calls(benchmark::State& state, const Pair& pair) {
   for (auto _ : state) {
-    double sum[8] = {};
-    for (std::uint32_t y = 0; y < 64; ++y)
-      for (std::uint32_t x = 0; x < 64; ++x)
-        for (std::uint32_t i = 0; i < 16; ++i)
-          for (std::uint32_t k = 0; k < 4; ++k) {
-            const auto q = pair(x, y, i, k);
-            sum[2 * k] += q.x;
-            sum[2 * k + 1] += q.y;
-          }
+    double sum[8];
+    pair_frame(pair, sum);
     benchmark::DoNotOptimize(sum);
   }
   state.counters["ns_per_pair"] = benchmark::Counter(kValues / 2 * static_cast<double>(state.iterations()) * 1e-9,

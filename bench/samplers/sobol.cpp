@@ -41,16 +41,21 @@ void sobol_query_owen_fast_z_order(benchmark::State& state) {
 BENCHMARK(sobol_query_owen_fast_z_order);
 
 // The pixel's sequence taken once (at(pixel)), then value(i, d).
+__attribute__((noinline)) void pixel_sequence_frame(const SobolSampler& sampler, double* out) {
+  double sum[8] = {};
+  for (std::uint32_t y = 0; y < 64; ++y)
+    for (std::uint32_t x = 0; x < 64; ++x) {
+      const auto pixel = sampler.at(Pixel::at(x, y));
+      for (std::uint32_t i = 0; i < 16; ++i)
+        for (std::uint32_t d = 0; d < 8; ++d) sum[d] += pixel.value(i, d);
+    }
+  for (int d = 0; d < 8; ++d) out[d] = sum[d];
+}
 void sobol_query_owen_fast_pixel_sequence(benchmark::State& state) {
   const SobolSampler sampler(7);
   for (auto _ : state) {
-    double sum[8] = {};
-    for (std::uint32_t y = 0; y < 64; ++y)
-      for (std::uint32_t x = 0; x < 64; ++x) {
-        const auto pixel = sampler.at(Pixel::at(x, y));
-        for (std::uint32_t i = 0; i < 16; ++i)
-          for (std::uint32_t d = 0; d < 8; ++d) sum[d] += pixel.value(i, d);
-      }
+    double sum[8];
+    pixel_sequence_frame(sampler, sum);
     benchmark::DoNotOptimize(sum);
   }
   per_value(state);

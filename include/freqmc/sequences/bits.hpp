@@ -129,10 +129,17 @@ FREQMC_HOST_DEVICE inline double fraction_from_bits(std::uint32_t digits, std::u
 FREQMC_HOST_DEVICE inline double fraction_from_bits(Fixed53 x) noexcept { return fraction_from_bits(x.digits, x.low); }
 
 /// The float nearest x ∈ [0, 1), except that it is never 1: float(x) rounds to 1.0f
-/// for x ≥ 1 − 2^-25, and those give the largest float below 1 (a min, no branch).
+/// for x ≥ 1 − 2^-25, and those give the largest float below 1, 1 − 2^-24. On the
+/// float's bits (1.0f is 0x3F800000, the float below it 0x3F7FFFFF), without a branch
+/// or a floating-point select, either of which can keep a loop scalar.
 FREQMC_HOST_DEVICE inline float float_below_one(double x) noexcept {
   const float f = static_cast<float>(x);
-  return f < 0x1.FFFFFEp-1f ? f : 0x1.FFFFFEp-1f;
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &f, sizeof bits);
+  bits -= static_cast<std::uint32_t>(bits == 0x3F800000u);
+  float below = 0;
+  std::memcpy(&below, &bits, sizeof below);
+  return below;
 }
 
 /// The top 32 binary digits of x ∈ [0, 1): ⌊x·2^32⌋ (exact: a scaling by a power of

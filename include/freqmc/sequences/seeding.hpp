@@ -11,8 +11,9 @@
 //   sampler key  k = mix64(seed ⊕ c), once per sampler;
 //   pixel key    base = mix64(k + pixel·γ) under scramble (SplitMix64's step: the
 //                pixel as the counter; γ the golden ratio's 64-bit Weyl increment);
-//                the sampler key k itself for all pixels under shared and shift, with
-//                a per-pixel 32-bit shift seed besides;
+//                pixel 0's key for all pixels under shared and shift, with a
+//                per-pixel 32-bit shift seed besides, mix32(x ⊕ mix32(y + k_hi)) | 1
+//                for the pixel's halves x and y;
 //   pair keys    from the 32-bit halves of base, in 32-bit arithmetic (what vectorizes
 //                on every CPU): pair p's seed s_p = mix32(lo + (p + 1)·γ32) shuffles
 //                the index (Burley's shuffle), axis 0's key mix32(s_p ⊕ hi) scrambles
@@ -67,12 +68,15 @@ struct PixelSeeds {
 };
 FREQMC_HOST_DEVICE constexpr PixelSeeds keyed_pixel_seeds(std::uint64_t key, samplers::Decorrelation decorrelation,
                                                           std::uint64_t pixel) noexcept {
-  // Masks rather than selects: a 64-bit select has no vector form before SSE4.1, and
-  // would keep a renderer's loop that inlines this scalar on generic x86-64.
-  const std::uint64_t own = keyed_pixel_seed(key, pixel);
+  // Masks, not selects: the shared key is pixel 0's hash under a zero mask, and the
+  // shift seed a 32-bit hash of the pixel's halves. Compilers keep a 64-bit select a
+  // select, which has no vector form with a 32-bit condition (and none at all before
+  // SSE4.1), and so would keep a renderer's loop that inlines this scalar.
   const std::uint64_t mine = 0 - std::uint64_t{decorrelation == samplers::Decorrelation::scramble};
   const std::uint32_t shifted = 0u - std::uint32_t{decorrelation == samplers::Decorrelation::shift};
-  return {(own & mine) | (key & ~mine), (static_cast<std::uint32_t>(own >> 32) | 1u) & shifted};
+  const auto x = static_cast<std::uint32_t>(pixel), y = static_cast<std::uint32_t>(pixel >> 32);
+  return {keyed_pixel_seed(key, pixel & mine),
+          (mix32(x ^ mix32(y + static_cast<std::uint32_t>(key >> 32))) | 1u) & shifted};
 }
 FREQMC_HOST_DEVICE constexpr PixelSeeds pixel_seeds(std::uint64_t seed, samplers::Decorrelation decorrelation,
                                                     std::uint64_t pixel) noexcept {
