@@ -4,11 +4,10 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <locale>
-#include <ostream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "freqmc/sequences/config.hpp"
 
@@ -22,62 +21,81 @@ class invalid_argument : public std::invalid_argument {
 
 namespace detail {
 
-/// A part of a message; a double as the fewest significant digits (15, 16 or 17) that
-/// read back as the same double: 1e-12, not 9.9999999999999998e-13. Other numbers keep
-/// the stream's precision, 17 digits in fail().
-template <class Part>
-void write_part(std::ostream& os, const Part& part) {
-  os << part;
-}
-inline void write_part(std::ostream& os, double v) {
-  for (int digits = 15; digits < 17; ++digits) {
-    std::ostringstream shorter;
-    shorter.imbue(std::locale::classic());
-    shorter.precision(digits);
-    shorter << v;
-    std::istringstream back(shorter.str());
-    back.imbue(std::locale::classic());
-    double read = 0.0;
-    if (back >> read && read == v) {
-      os << shorter.str();
-      return;
-    }
+// The parts of a message, appended to a string without iostreams (<sstream> and
+// <locale> would cost every includer, the samplers too, a third of a second):
+// text, characters, integers in decimal, and floating-point numbers as the fewest
+// significant digits (15, 16 or 17) that read back as the same double: 1e-12, not
+// 9.9999999999999998e-13 (printf and strtod use the "C" locale's decimal point unless
+// a program calls setlocale, which it then also does for its own output).
+inline void append_part(std::string& out, const char* text) { out += text; }
+inline void append_part(std::string& out, const std::string& text) { out += text; }
+inline void append_part(std::string& out, char c) { out += c; }
+inline void append_part(std::string& out, bool b) { out += b ? "true" : "false"; }
+inline void append_part(std::string& out, double v) {
+  char buffer[40];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    if (digits == 17 || std::strtod(buffer, nullptr) == v || v != v) break;
   }
-  std::ostringstream exact;
-  exact.imbue(std::locale::classic());
-  exact.precision(17);
-  exact << v;
-  os << exact.str();
+  out += buffer;
+}
+inline void append_part(std::string& out, float v) { append_part(out, static_cast<double>(v)); }
+inline void append_part(std::string& out, long double v) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.17Lg", v);
+  out += buffer;
+}
+template <class Integer, std::enable_if_t<std::is_integral_v<Integer>, int> = 0>
+void append_part(std::string& out, Integer v) {
+  char buffer[24];
+  if constexpr (std::is_signed_v<Integer>)
+    std::snprintf(buffer, sizeof buffer, "%lld", static_cast<long long>(v));
+  else
+    std::snprintf(buffer, sizeof buffer, "%llu", static_cast<unsigned long long>(v));
+  out += buffer;
+}
+template <class Enum, std::enable_if_t<std::is_enum_v<Enum>, int> = 0>
+void append_part(std::string& out, Enum v) {
+  append_part(out, static_cast<std::underlying_type_t<Enum>>(v));
+}
+
+/// A complex number (anything with real() and imag(), so that <complex> is not
+/// included here) as (re,im), as iostreams write it.
+template <class Complex, class = decltype(std::declval<const Complex&>().imag())>
+void append_part(std::string& out, const Complex& z) {
+  out += '(';
+  append_part(out, z.real());
+  out += ',';
+  append_part(out, z.imag());
+  out += ')';
 }
 
 /// A vector v written as (v_0, …, v_{Dim−1}) in a message (see detail::text).
 template <class Vector, int Dim>
 struct ComponentsText {
   const Vector& v;
-  friend std::ostream& operator<<(std::ostream& os, const ComponentsText& t) {
-    os << '(';
-    for (int j = 0; j < Dim; ++j) {
-      if (j > 0) os << ", ";
-      write_part(os, t.v[j]);
-    }
-    return os << ')';
-  }
 };
+template <class Vector, int Dim>
+void append_part(std::string& out, const ComponentsText<Vector, Dim>& t) {
+  out += '(';
+  for (int j = 0; j < Dim; ++j) {
+    if (j > 0) out += ", ";
+    append_part(out, t.v[j]);
+  }
+  out += ')';
+}
 
 /// Builds a message from its parts (doubles in the fewest digits that are exact) and
 /// throws freqmc::invalid_argument; built without exceptions (-fno-exceptions), writes
 /// the message to stderr and aborts.
 template <class... Parts>
 [[noreturn]] void fail(const Parts&... parts) {
-  std::ostringstream os;
-  os.imbue(std::locale::classic());
-  os.precision(17);
-  os << "freqmc: ";
-  (write_part(os, parts), ...);
+  std::string message = "freqmc: ";
+  (append_part(message, parts), ...);
 #if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
-  throw invalid_argument(os.str());
+  throw invalid_argument(message);
 #else
-  std::fprintf(stderr, "%s\n", os.str().c_str());
+  std::fprintf(stderr, "%s\n", message.c_str());
   std::abort();
 #endif
 }

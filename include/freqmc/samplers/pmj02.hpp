@@ -14,10 +14,9 @@
 // words, trivially copyable.
 #pragma once
 
-#include <array>
+#include <cstddef>
 #include <cstdint>
-#include <memory>
-#include <mutex>
+#include <utility>
 #include <vector>
 
 #include "freqmc/core/error.hpp"
@@ -34,28 +33,35 @@ namespace detail {
 /// pairs, shared by all samplers of that size.
 struct Pmj02SharedTable {
   int log2_count;
-  std::vector<std::uint64_t> xy;  // x, y of point i at 2i, 2i + 1 (x·2^53)
+  const std::uint64_t* xy;  // x, y of point i at 2i, 2i + 1 (x·2^53); never freed
 };
+template <int Level>
+const Pmj02SharedTable& pmj02_table_of_level() {
+  // A function-local static per level: built on first use, once, thread-safe (the
+  // language's guarantee, no <mutex> in every includer), never destroyed. The
+  // generator's own integers: no round trip through doubles.
+  static const Pmj02SharedTable table = [] {
+    std::vector<std::uint64_t> X, Y;
+    pmj_generate(PmjVariant::zero_two, 0, 0, std::size_t{1} << Level, X, Y);
+    auto* xy = new std::uint64_t[2 * X.size()];
+    for (std::size_t i = 0; i < X.size(); ++i) {
+      xy[2 * i] = X[i];
+      xy[2 * i + 1] = Y[i];
+    }
+    return Pmj02SharedTable{Level, xy};
+  }();
+  return table;
+}
+template <std::size_t... Levels>
+const Pmj02SharedTable& pmj02_table_dispatch(int log2_count, std::index_sequence<Levels...>) {
+  using Table = const Pmj02SharedTable& (*)();
+  static constexpr Table tables[] = {&pmj02_table_of_level<static_cast<int>(Levels)>...};
+  return tables[log2_count]();
+}
 inline const Pmj02SharedTable& pmj02_shared_table(int log2_count) {
   if (log2_count < 0 || log2_count > kPmjMaxLevel)
     fail("a PMJ02 table holds 2^0 to 2^", kPmjMaxLevel, " points; log2_count = ", log2_count);
-  static std::mutex* const mutex = new std::mutex;
-  static std::array<const Pmj02SharedTable*, kPmjMaxLevel + 1>* const tables =
-      new std::array<const Pmj02SharedTable*, kPmjMaxLevel + 1>{};
-  const std::lock_guard<std::mutex> lock(*mutex);
-  const Pmj02SharedTable*& slot = (*tables)[static_cast<std::size_t>(log2_count)];
-  if (slot == nullptr) {
-    // The generator's own integers: no round trip through doubles.
-    std::vector<std::uint64_t> X, Y;
-    pmj_generate(PmjVariant::zero_two, 0, 0, std::size_t{1} << log2_count, X, Y);
-    auto* table = new Pmj02SharedTable{log2_count, std::vector<std::uint64_t>(2 * X.size())};
-    for (std::size_t i = 0; i < X.size(); ++i) {
-      table->xy[2 * i] = X[i];
-      table->xy[2 * i + 1] = Y[i];
-    }
-    slot = table;
-  }
-  return *slot;
+  return pmj02_table_dispatch(log2_count, std::make_index_sequence<kPmjMaxLevel + 1>{});
 }
 
 }  // namespace detail

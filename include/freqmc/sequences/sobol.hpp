@@ -49,7 +49,7 @@ struct SobolMatrices {
       const SobolPolynomial& p = kSobolPolynomials[d - 1];
       const int s = p.degree;
       std::array<std::uint64_t, 33> m{};  // m[1..32]: the direction integers
-      for (int k = 1; k <= s && k <= 32; ++k) m[static_cast<std::size_t>(k)] = kSobolInitialNumbers[p.first + k - 1];
+      for (int k = 1; k <= s && k <= 32; ++k) m[static_cast<std::size_t>(k)] = kSobolInitialNumbers[p.first + static_cast<unsigned>(k) - 1];
       for (int k = s + 1; k <= 32; ++k) {
         std::uint64_t mk = (m[static_cast<std::size_t>(k - s)] << s) ^ m[static_cast<std::size_t>(k - s)];
         for (int j = 1; j < s; ++j)
