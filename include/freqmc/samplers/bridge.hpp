@@ -16,6 +16,7 @@
 #include <cstdint>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/core/frequency.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/samplers/contract.hpp"
 #include "freqmc/samplers/pixel.hpp"
