@@ -55,8 +55,9 @@ template <class Vector, int Dim>
 struct ComponentsText {
   const Vector& v;
   friend std::ostream& operator<<(std::ostream& os, const ComponentsText& t) {
+    using Index = decltype(t.v.size());  // std::size_t for std::array, Eigen::Index for Eigen
     os << '(';
-    for (int j = 0; j < Dim; ++j) {
+    for (Index j = 0; j < static_cast<Index>(Dim); ++j) {
       if (j > 0) os << ", ";
       write_part(os, t.v[j]);
     }

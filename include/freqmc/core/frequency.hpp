@@ -30,7 +30,7 @@ namespace freqmc {
 
 /// An integer frequency vector k ∈ Z^Dim.
 template <int Dim>
-using Frequency = std::array<std::int64_t, Dim>;
+using Frequency = std::array<std::int64_t, std::size_t{Dim}>;
 
 namespace detail {
 
@@ -90,7 +90,7 @@ inline void check_allocation(std::size_t count, std::size_t element_bytes, const
 /// Steps k to the next frequency of the grid ‖k‖∞ ≤ K in flat order (axis 0 fastest).
 template <int Dim>
 void next_frequency(Frequency<Dim>& k, std::int64_t K) noexcept {
-  for (int j = 0; j < Dim && ++k[j] > K; ++j) k[j] = -K;
+  for (std::size_t j = 0; j < Dim && ++k[j] > K; ++j) k[j] = -K;
 }
 
 }  // namespace detail
@@ -136,7 +136,7 @@ class FrequencyGrid {
   std::size_t index(const Frequency<Dim>& k) const {
     FREQMC_ASSERT(contains(k));
     std::uint64_t flat = 0;
-    for (int j = Dim - 1; j >= 0; --j)
+    for (std::size_t j = Dim; j-- > 0;)
       flat = flat * side() + (static_cast<std::uint64_t>(k[j]) + static_cast<std::uint64_t>(K_));
     return static_cast<std::size_t>(flat);
   }
@@ -150,7 +150,7 @@ class FrequencyGrid {
   Frequency<Dim> frequency(std::size_t flat) const {
     FREQMC_ASSERT(flat < size_);
     Frequency<Dim> k{};
-    for (int j = 0; j < Dim; ++j) {
+    for (std::size_t j = 0; j < Dim; ++j) {
       k[j] = static_cast<std::int64_t>(flat % side()) - K_;
       flat /= side();
     }
@@ -205,9 +205,10 @@ class FrequencyList {
     Matrix m(Dim, static_cast<Eigen::Index>(ks.size()));
     for (std::size_t c = 0; c < ks.size(); ++c)
       for (int j = 0; j < Dim; ++j) {
-        if (detail::magnitude(ks[c][j]) >= (std::uint64_t{1} << 48))
-          detail::fail("frequency ", c, ", component ", j, " is ", ks[c][j], ": components must have magnitude below 2^48");
-        m(j, static_cast<Eigen::Index>(c)) = static_cast<double>(ks[c][j]);
+        const std::int64_t kj = ks[c][static_cast<std::size_t>(j)];
+        if (detail::magnitude(kj) >= (std::uint64_t{1} << 48))
+          detail::fail("frequency ", c, ", component ", j, " is ", kj, ": components must have magnitude below 2^48");
+        m(j, static_cast<Eigen::Index>(c)) = static_cast<double>(kj);
       }
     return m;
   }
