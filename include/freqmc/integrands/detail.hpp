@@ -29,9 +29,9 @@ inline std::complex<double> unit_phasor(double t) noexcept {
 /// e^{−2πi k·x}, the phase k·x mod 1 computed without lost digits.
 template <int Dim>
 std::complex<double> fourier_phasor(const Frequency<Dim>& k, const Point<Dim>& x) noexcept {
-  double kd[Dim], xd[Dim];
+  double kd[std::size_t{Dim}], xd[std::size_t{Dim}];
   for (int j = 0; j < Dim; ++j) {
-    kd[j] = static_cast<double>(k[j]);
+    kd[j] = static_cast<double>(k[static_cast<std::size_t>(j)]);
     xd[j] = x[j];
   }
   return unit_phasor(phase<Dim>(kd, xd));
@@ -95,7 +95,7 @@ bool is_null_callable(const F& f) noexcept {
 /// inner[j] = Σ_{|n|≤K} g_j(n) and outer[j] ≥ Σ_{|n|>K} g_j(n): the expansion of
 /// Π_j(inner + outer) − Π_j inner over the non-empty subsets of axes (no cancellation).
 template <int Dim>
-double box_complement_bound(const double (&inner)[Dim], const double (&outer)[Dim]) noexcept {
+double box_complement_bound(const double (&inner)[std::size_t{Dim}], const double (&outer)[std::size_t{Dim}]) noexcept {
   double bound = 0.0;
   for (unsigned subset = 1; subset < (1u << Dim); ++subset) {
     double term = 1.0;

@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <cstddef>
 #include <cstdint>
 
 #include "freqmc/core/error.hpp"
@@ -56,7 +57,7 @@ std::array<double, 2> symmetric_eigenvalue_range(const Eigen::Matrix<double, Dim
 template <int Dim>
 struct CholeskyFactor {
   bool positive_definite = false;
-  std::array<double, Dim> diagonal{};
+  std::array<double, std::size_t{Dim}> diagonal{};
   Eigen::Matrix<double, Dim, Dim> inverse;
 
   explicit CholeskyFactor(const Eigen::Matrix<double, Dim, Dim>& m) {
@@ -198,7 +199,7 @@ class Gaussian {
     detail::check_tail_band(K, "Gaussian");
     constexpr std::int64_t kSummed = std::int64_t{1} << 16;
     const double root = std::pow(integral_, 1.0 / Dim);  // I^{1/Dim}, within 2u
-    double inner[Dim], outer[Dim];
+    double inner[std::size_t{Dim}], outer[std::size_t{Dim}];
     double operations = 0.0;  // the longest chain of roundings, for rounded_up
     for (int j = 0; j < Dim; ++j) {
       const double b = decay_[j];
@@ -232,7 +233,7 @@ class Gaussian {
   /// kᵀΣk, from the scaled Σ (no overflow to ∞ − ∞ for large entries and k).
   double quadratic(const Frequency<Dim>& k) const {
     Eigen::Matrix<double, Dim, 1> kv;
-    for (int j = 0; j < Dim; ++j) kv[j] = static_cast<double>(k[j]);
+    for (int j = 0; j < Dim; ++j) kv[j] = static_cast<double>(k[static_cast<std::size_t>(j)]);
     return std::ldexp(std::max(0.0, kv.dot(scaled_ * kv)), scale_exponent_);
   }
   double by_images(const Point<Dim>& x) const {
@@ -256,7 +257,7 @@ class Gaussian {
     for (;;) {
       const std::complex<double> c = coefficient(k), e = std::conj(detail::fourier_phasor<Dim>(k, x));
       sum += c.real() * e.real() - c.imag() * e.imag();
-      int j = 0;
+      std::size_t j = 0;
       while (j < Dim && k[j] == reach_) k[j++] = -reach_;
       if (j == Dim) return sum;
       ++k[j];
@@ -267,7 +268,7 @@ class Gaussian {
   Matrix covariance_, precision_, scaled_;  // scaled_ = Σ·2^{−scale_exponent_}
   int scale_exponent_ = 0;
   double integral_ = 0.0;
-  double decay_[Dim] = {};
+  double decay_[std::size_t{Dim}] = {};
   bool by_images_ = true;
   int reach_ = 1;  // |n_j| or |k_j| ≤ reach_
 };

@@ -137,7 +137,7 @@ class Sampled {
   static std::complex<double> lookup(const std::vector<std::complex<double>>& t, std::int64_t M, const Frequency<Dim>& k) {
     const bool mirror = k[0] < 0;
     std::int64_t index = 0;
-    for (int j = Dim - 1; j >= 0; --j) {
+    for (std::size_t j = Dim; j-- > 0;) {
       const std::int64_t kj = mirror ? -k[j] : k[j];
       index = index * (j == 0 ? M / 2 + 1 : M) + (kj < 0 ? kj + M : kj);
     }

@@ -54,8 +54,11 @@ class Separable {
 
   template <bool B = (has_fourier_coefficients_v<Factors> && ...), std::enable_if_t<B, int> = 0>
   std::complex<double> coefficient(const Frequency<dimension>& k) const {
-    return apply([&](const auto& f, int j) { return std::complex<double>(f.coefficient(Frequency<1>{k[j]})); },
-                 std::complex<double>(1.0, 0.0));
+    return apply(
+        [&](const auto& f, int j) {
+          return std::complex<double>(f.coefficient(Frequency<1>{k[static_cast<std::size_t>(j)]}));
+        },
+        std::complex<double>(1.0, 0.0));
   }
 
   /// ≥ Σ_{‖k‖∞>K} |f̂(k)| for K ≥ 0, from each factor's tail bound (refused when a factor's
@@ -68,7 +71,7 @@ class Separable {
     detail::check_tail_band(K, "separable integrand");
     constexpr std::int64_t kSummed = std::int64_t{1} << 16;
     const std::int64_t summed = std::min(K, kSummed);
-    double inner[dimension], outer[dimension];
+    double inner[std::size_t{dimension}], outer[std::size_t{dimension}];
     std::size_t j = 0;
     std::apply(
         [&](const auto&... f) {

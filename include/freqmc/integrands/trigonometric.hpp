@@ -155,7 +155,7 @@ class TrigonometricPolynomial {
     k.fill(-band);
     for (;;) {
       if (max_norm<Dim>(k) != 0 && is_canonical(k)) visit(k);
-      int j = 0;
+      std::size_t j = 0;
       while (j < Dim && k[j] == band) k[j++] = -band;
       if (j == Dim) return;
       ++k[j];
@@ -178,7 +178,7 @@ class TrigonometricPolynomial {
 
  private:
   static bool is_canonical(const Frequency<Dim>& k) noexcept {
-    for (int j = 0; j < Dim; ++j)
+    for (std::size_t j = 0; j < Dim; ++j)
       if (k[j] != 0) return k[j] > 0;
     return true;
   }
