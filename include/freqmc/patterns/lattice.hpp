@@ -96,7 +96,7 @@ inline void check_lattice_size(std::size_t N, const char* what) {
 
 /// The points of the rank-1 lattice (N, g), each coordinate shifted by shift[j] if any.
 template <int Dim>
-SamplingPattern<Dim> rank1_lattice_points(std::size_t N, const std::array<std::uint64_t, Dim>& g,
+SamplingPattern<Dim> rank1_lattice_points(std::size_t N, const std::array<std::uint64_t, std::size_t{Dim}>& g,
                                           const double* shift) {
   check_pattern_size(N, Dim, 0, "a rank-1 lattice");
   PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
@@ -123,8 +123,8 @@ SamplingPattern<Dim> rank1_lattice_points(std::size_t N, const std::array<std::u
 /// Δ_j for realization r: value 0 of stream (seed, r, j) of the shift domain, as
 /// CranleyPatterson draws it.
 template <int Dim>
-std::array<double, Dim> lattice_shift(std::uint64_t seed, std::uint64_t realization) {
-  std::array<double, Dim> shift{};
+std::array<double, std::size_t{Dim}> lattice_shift(std::uint64_t seed, std::uint64_t realization) {
+  std::array<double, std::size_t{Dim}> shift{};
   for (int j = 0; j < Dim; ++j)
     shift[static_cast<std::size_t>(j)] =
         RandomStream(seed, realization, static_cast<std::uint32_t>(j), StreamDomain::shift).uniform(0);
@@ -221,9 +221,10 @@ struct Korobov {
       detail::fail("a Korobov multiplier must be coprime with N; a = ", a, " and N = ", N, " share the factor ",
                    std::gcd(a, n));
     }
-    std::array<std::uint64_t, Dim> g{};
+    std::array<std::uint64_t, std::size_t{Dim}> g{};
     for (int j = 0; j < Dim; ++j) g[static_cast<std::size_t>(j)] = detail::korobov_component(a, static_cast<std::uint32_t>(j), n);
-    const std::array<double, Dim> shift = random_shift ? detail::lattice_shift<Dim>(seed, realization) : std::array<double, Dim>{};
+    std::array<double, std::size_t{Dim}> shift{};
+    if (random_shift) shift = detail::lattice_shift<Dim>(seed, realization);
     return detail::rank1_lattice_points<Dim>(N, g, random_shift ? shift.data() : nullptr);
   }
 };
@@ -236,11 +237,12 @@ struct RankOneLattice {
   static constexpr int dimension = Dim;
   std::uint64_t seed = 0;
   bool random_shift = false;
-  std::array<std::uint64_t, Dim> generating_vector{};
+  std::array<std::uint64_t, std::size_t{Dim}> generating_vector{};
 
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_lattice_size(N, "a rank-1 lattice");
-    const std::array<double, Dim> shift = random_shift ? detail::lattice_shift<Dim>(seed, realization) : std::array<double, Dim>{};
+    std::array<double, std::size_t{Dim}> shift{};
+    if (random_shift) shift = detail::lattice_shift<Dim>(seed, realization);
     return detail::rank1_lattice_points<Dim>(N, generating_vector, random_shift ? shift.data() : nullptr);
   }
 };

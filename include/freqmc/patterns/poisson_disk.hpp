@@ -80,14 +80,14 @@ template <int Dim>
 std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream) {
   static_assert(Dim == 2 || Dim == 3, "freqmc: Poisson-disk sampling is implemented in 2 and 3 dimensions");
   using Point = Coordinates<Dim>;
-  using Cell = std::array<std::int64_t, Dim>;
+  using Cell = std::array<std::int64_t, std::size_t{Dim}>;
 
   const std::int64_t n = bridson_grid<Dim>(r);
   if (n == 0)
     fail("Poisson-disk radius ", r, " is too small: its background grid of ⌈√", Dim, "/r⌉^", Dim,
          " cells would exceed 2^32 − 1 cells");
   std::size_t cells = 1;
-  for (int j = 0; j < Dim; ++j) cells *= static_cast<std::size_t>(n);
+  for (std::size_t j = 0; j < Dim; ++j) cells *= static_cast<std::size_t>(n);
   // The grid, and at most one point (with its active-list entry) per cell.
   check_allocation(cells, 2 * sizeof(Point) + sizeof(std::uint32_t), "the Poisson-disk background grid and points");
 
@@ -101,15 +101,15 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
   const auto reach = static_cast<std::int64_t>(std::ceil(3.0 * r * static_cast<double>(n) * (1.0 + 1e-9)));
   const auto gap = [&](std::int64_t o) { return static_cast<double>(std::max<std::int64_t>(std::abs(o) - 1, 0)) * cell; };
   struct Row {
-    std::array<std::int64_t, Dim> offset;  // offset[0] is the half-width w
+    std::array<std::int64_t, std::size_t{Dim}> offset;  // offset[0] is the half-width w
   };
   std::vector<Row> rows;
   {
-    std::array<std::int64_t, Dim> o;
+    std::array<std::int64_t, std::size_t{Dim}> o;
     o.fill(-reach);
     for (;;) {
       double gap2 = 0.0;
-      for (int j = 1; j < Dim; ++j) gap2 = std::fma(gap(o[j]), gap(o[j]), gap2);
+      for (std::size_t j = 1; j < Dim; ++j) gap2 = std::fma(gap(o[j]), gap(o[j]), gap2);
       std::int64_t w = -1;
       while (w < reach && std::fma(gap(w + 1), gap(w + 1), gap2) < reach2) ++w;
       if (w >= 0) {
@@ -118,7 +118,7 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
         row.offset[0] = w;
         rows.push_back(row);
       }
-      int j = 1;
+      std::size_t j = 1;
       while (j < Dim && ++o[j] > reach) o[j++] = -reach;
       if (j == Dim) break;
     }
@@ -138,19 +138,20 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
   std::vector<std::uint32_t> active;
   // The parent's neighbours, one array per axis, and the wrapped index of each offset
   // −reach … reach along each axis.
-  std::array<std::vector<double>, Dim> near;
+  std::array<std::vector<double>, std::size_t{Dim}> near;
   for (auto& axis : near) axis.resize(most);
-  std::array<std::vector<std::int64_t>, Dim> wrapped;
+  std::array<std::vector<std::int64_t>, std::size_t{Dim}> wrapped;
   for (auto& axis : wrapped) axis.resize(static_cast<std::size_t>(2 * reach + 1));
 
   const auto cell_of = [&](const Point& x) {  // the exact ⌊x_j·n⌋ (patterns/detail.hpp)
     Cell c;
-    for (int j = 0; j < Dim; ++j) c[j] = static_cast<std::int64_t>(stratum_of(x[j], static_cast<std::size_t>(n)));
+    for (std::size_t j = 0; j < Dim; ++j)
+      c[j] = static_cast<std::int64_t>(stratum_of(x[j], static_cast<std::size_t>(n)));
     return c;
   };
   const auto flat = [&](const Cell& c) {
     std::size_t f = 0;
-    for (int j = Dim - 1; j >= 0; --j) f = f * static_cast<std::size_t>(n) + static_cast<std::size_t>(c[j]);
+    for (std::size_t j = Dim; j-- > 0;) f = f * static_cast<std::size_t>(n) + static_cast<std::size_t>(c[j]);
     return f;
   };
   const auto insert = [&](const Point& x, std::size_t at) {
@@ -162,14 +163,14 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
 
   PairedDraws random(stream);
   Point first;
-  for (int j = 0; j < Dim; ++j) first[j] = random.uniform();
+  for (std::size_t j = 0; j < Dim; ++j) first[j] = random.uniform();
   insert(first, flat(cell_of(first)));
 
   // Candidates are tried in batches of kLanes, each batch tested against all the
   // neighbours at once (the loop over the lanes vectorizes); the first acceptable one
   // in order is taken and the stream rewound to just after it, so the outcome is
   // that of trying them one by one.
-  constexpr int kLanes = 4;
+  constexpr unsigned kLanes = 4;
   const double two_r = 2.0 * r;
   const FixedTurnTable turns;
   while (!active.empty()) {
@@ -182,8 +183,8 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
     // the parent's neighbours and its candidates (within 3r and 2r of it, 2r < 1/2 of
     // a turn) differ by less than 1/2 on every axis, without wrapping.
     bool inside = 4 * reach + 2 < n;
-    for (int j = 0; j < Dim; ++j) inside = inside && home[j] - reach >= 1 && home[j] + reach <= n - 2;
-    for (int j = 0; j < Dim; ++j) {
+    for (std::size_t j = 0; j < Dim; ++j) inside = inside && home[j] - reach >= 1 && home[j] + reach <= n - 2;
+    for (std::size_t j = 0; j < Dim; ++j) {
       std::int64_t v = home[j] - reach;
       while (v < 0) v += n;
       for (auto& index : wrapped[j]) {
@@ -194,7 +195,7 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
     std::size_t count = 0;
     for (const Row& row : rows) {
       std::size_t base = 0;
-      for (int j = Dim - 1; j >= 1; --j)
+      for (std::size_t j = Dim - 1; j >= 1; --j)
         base = (base + static_cast<std::size_t>(wrapped[j][static_cast<std::size_t>(row.offset[j] + reach)])) *
                static_cast<std::size_t>(n);
       const std::int64_t w = row.offset[0], from = home[0] - w, to = home[0] + w;
@@ -207,14 +208,14 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
         bits &= length == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1;
         for (; bits != 0; bits &= bits - 1) {
           const Point& q = grid[f0 + static_cast<std::size_t>(detail::trailing_zeros64(bits))];
-          for (int j = 0; j < Dim; ++j) near[j][count] = q[j];
-          count += torus_distance2<Dim>(q, parent) < reach2 ? 1 : 0;  // kept when within 3r
+          for (std::size_t j = 0; j < Dim; ++j) near[j][count] = q[j];
+          count += torus_distance2<Dim>(q, parent) < reach2 ? 1u : 0u;  // kept when within 3r
         }
       } else {
         for (std::int64_t a = -w; a <= w; ++a) {
           const Point& q = grid[base + static_cast<std::size_t>(wrapped[0][static_cast<std::size_t>(a + reach)])];
           if (q[0] == kEmpty || !(torus_distance2<Dim>(q, parent) < reach2)) continue;
-          for (int j = 0; j < Dim; ++j) near[j][count] = q[j];
+          for (std::size_t j = 0; j < Dim; ++j) near[j][count] = q[j];
           ++count;
         }
       }
@@ -222,11 +223,11 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
 
     bool placed = false;
     for (unsigned batch = 0; batch < k && !placed; batch += kLanes) {
-      const int lanes = static_cast<int>(std::min<unsigned>(kLanes, k - batch));
-      std::array<std::array<double, kLanes>, Dim> x;
+      const std::size_t lanes = std::min(kLanes, k - batch);
+      std::array<std::array<double, kLanes>, std::size_t{Dim}> x;
       for (auto& axis : x) axis.fill(kEmpty);
       std::array<std::uint64_t, kLanes> after{};
-      for (int l = 0; l < lanes; ++l) {
+      for (std::size_t l = 0; l < lanes; ++l) {
         // A candidate uniform in the annulus r ≤ |x − parent| ≤ 2r.
         if (Dim == 2) {
           // Polar: radius r·√(1 + 3u) (uniform in area), angle 2πv; 32 bits each.
@@ -234,24 +235,24 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
           const double u = static_cast<double>(bits >> 32) * 0x1.0p-32;
           const double rho = r * std::sqrt(3.0 * u + 1.0);  // 3u + 1 is exact
           const auto cs = turns(static_cast<std::uint32_t>(bits));
-          for (int j = 0; j < Dim; ++j) x[j][l] = wrap_step(parent[j], rho, cs[static_cast<std::size_t>(j)]);
+          for (std::size_t j = 0; j < Dim; ++j) x[j][l] = wrap_step(parent[j], rho, cs[j]);
         } else {
           // Rejection from the cube [−1, 1)^3 scaled by 2r: 42 bits per axis from
           // two draws, kept when 1/4 ≤ |t|² ≤ 1.
-          std::array<double, Dim> t;
+          std::array<double, std::size_t{Dim}> t;
           for (;;) {
             const std::uint64_t a = random.bits(), b = random.bits();
             constexpr std::uint64_t kMask = (std::uint64_t{1} << 42) - 1;
             const std::uint64_t field[3] = {a >> 22, ((a << 20) | (b >> 44)) & kMask, (b >> 2) & kMask};
-            for (int j = 0; j < Dim; ++j)
+            for (std::size_t j = 0; j < Dim; ++j)
               t[j] = (static_cast<double>(field[j]) - 0x1.0p41) * 0x1.0p-41;  // exact
             double norm2 = t[Dim - 1] * t[Dim - 1];
-            for (int j = Dim - 2; j >= 0; --j) norm2 = std::fma(t[j], t[j], norm2);
+            for (std::size_t j = Dim - 1; j-- > 0;) norm2 = std::fma(t[j], t[j], norm2);
             if (norm2 >= 0.25 && norm2 <= 1.0) break;
           }
-          for (int j = 0; j < Dim; ++j) x[j][l] = wrap_step(parent[j], two_r, t[j]);
+          for (std::size_t j = 0; j < Dim; ++j) x[j][l] = wrap_step(parent[j], two_r, t[j]);
         }
-        after[static_cast<std::size_t>(l)] = random.position();
+        after[l] = random.position();
       }
       // hit[l] ≠ 0 when a neighbour lies closer than r to candidate l (the same
       // expression as torus_distance2).
@@ -260,42 +261,42 @@ std::vector<Coordinates<Dim>> bridson(double r, unsigned k, RandomStream stream)
         // No seam within reach: every gap |a − b| is below 1/2, torus_gap(a, b) is
         // |a − b|, and its square that of a − b (the same bits, fewer operations).
         for (std::size_t q = 0; q < count; ++q) {
-          std::array<double, Dim> y;
-          for (int j = 0; j < Dim; ++j) y[j] = near[j][q];
-          for (int l = 0; l < kLanes; ++l) {
+          std::array<double, std::size_t{Dim}> y;
+          for (std::size_t j = 0; j < Dim; ++j) y[j] = near[j][q];
+          for (std::size_t l = 0; l < kLanes; ++l) {
             double d = x[Dim - 1][l] - y[Dim - 1];
             double sum = d * d;
-            for (int j = Dim - 2; j >= 0; --j) {
+            for (std::size_t j = Dim - 1; j-- > 0;) {
               d = x[j][l] - y[j];
               sum = std::fma(d, d, sum);
             }
-            hit[static_cast<std::size_t>(l)] |= sum < r2 ? 1 : 0;
+            hit[l] |= sum < r2 ? 1 : 0;
           }
         }
       } else {
         for (std::size_t q = 0; q < count; ++q) {
-          std::array<double, Dim> y;
-          for (int j = 0; j < Dim; ++j) y[j] = near[j][q];
-          for (int l = 0; l < kLanes; ++l) {
+          std::array<double, std::size_t{Dim}> y;
+          for (std::size_t j = 0; j < Dim; ++j) y[j] = near[j][q];
+          for (std::size_t l = 0; l < kLanes; ++l) {
             double d = torus_gap(x[Dim - 1][l], y[Dim - 1]);
             double sum = d * d;
-            for (int j = Dim - 2; j >= 0; --j) {
+            for (std::size_t j = Dim - 1; j-- > 0;) {
               d = torus_gap(x[j][l], y[j]);
               sum = std::fma(d, d, sum);
             }
-            hit[static_cast<std::size_t>(l)] |= sum < r2 ? 1 : 0;
+            hit[l] |= sum < r2 ? 1 : 0;
           }
         }
       }
-      for (int l = 0; l < lanes && !placed; ++l) {
-        if (hit[static_cast<std::size_t>(l)] != 0) continue;
+      for (std::size_t l = 0; l < lanes && !placed; ++l) {
+        if (hit[l] != 0) continue;
         Point candidate;
-        for (int j = 0; j < Dim; ++j) candidate[j] = x[j][l];
+        for (std::size_t j = 0; j < Dim; ++j) candidate[j] = x[j][l];
         // Refused too when its own cell is taken (a cell holds one point).
         const std::size_t at = flat(cell_of(candidate));
         if (grid[at][0] != kEmpty) continue;
         insert(candidate, at);
-        random.seek(after[static_cast<std::size_t>(l)]);
+        random.seek(after[l]);
         placed = true;
       }
     }

@@ -43,7 +43,7 @@ namespace freqmc {
 namespace detail {
 
 template <int Dim>
-using Coordinates = std::array<double, Dim>;
+using Coordinates = std::array<double, std::size_t{Dim}>;
 
 /// |a − b| on the circle [0, 1), for a, b ∈ [0, 1): min(d, 1 − d) ≤ 1/2 with
 /// d = |a − b| (1 − d is exact for d ≥ 1/2). Branch-free, so loops over it vectorize.
@@ -58,7 +58,7 @@ template <int Dim>
 double torus_distance2(const Coordinates<Dim>& a, const Coordinates<Dim>& b) noexcept {
   double d = torus_gap(a[Dim - 1], b[Dim - 1]);
   double sum = d * d;
-  for (int j = Dim - 2; j >= 0; --j) {
+  for (std::size_t j = Dim - 1; j-- > 0;) {
     d = torus_gap(a[j], b[j]);
     sum = std::fma(d, d, sum);
   }
@@ -137,7 +137,7 @@ template <int Dim>
 PointMatrix<Dim> to_matrix(const std::vector<Coordinates<Dim>>& points, std::size_t count) {
   PointMatrix<Dim> m(Dim, static_cast<Eigen::Index>(count));
   for (std::size_t i = 0; i < count; ++i)
-    for (int j = 0; j < Dim; ++j) m(j, static_cast<Eigen::Index>(i)) = points[i][j];
+    for (int j = 0; j < Dim; ++j) m(j, static_cast<Eigen::Index>(i)) = points[i][static_cast<std::size_t>(j)];
   return m;
 }
 

@@ -26,7 +26,7 @@ namespace samplers {
 
 /// The dimensions of a sampler a pattern takes: dims[j] is the pattern's axis j.
 template <int Dim>
-using Dimensions = std::array<std::uint32_t, Dim>;
+using Dimensions = std::array<std::uint32_t, std::size_t{Dim}>;
 
 /// Dimensions first, first + 1, …, first + Dim − 1.
 template <int Dim>
