@@ -148,8 +148,8 @@ struct GridFactors {
   static constexpr int kFactors = Dim == 1 ? 2 : Dim;
   static constexpr std::size_t chunk = Dim >= 3 ? 128 : kChunk;             // B
   static constexpr std::int64_t anchor = Dim >= 3 ? 8 : kAnchorInterval;  // A
-  std::array<int, kFactors> axis{};
-  std::array<std::int64_t, kFactors> step{}, count{};
+  std::array<int, std::size_t{kFactors}> axis{};
+  std::array<std::int64_t, std::size_t{kFactors}> step{}, count{};
 
   explicit GridFactors(std::int64_t K) {
     if constexpr (Dim == 1) {
@@ -161,8 +161,8 @@ struct GridFactors {
       step = {1, M};
       count = {M, L};
     } else {
-      for (int f = 0; f < Dim; ++f) {
-        axis[f] = f;
+      for (std::size_t f = 0; f < Dim; ++f) {
+        axis[f] = static_cast<int>(f);
         step[f] = 1;
         count[f] = K + 1;
       }
@@ -173,7 +173,7 @@ struct GridFactors {
   std::size_t block() const noexcept { return rows() * cols(); }
   std::size_t outer() const noexcept {
     std::size_t n = 1;
-    for (int f = 2; f < kFactors; ++f) n *= static_cast<std::size_t>(2 * count[f]);
+    for (std::size_t f = 2; f < kFactors; ++f) n *= static_cast<std::size_t>(2 * count[f]);
     return n;
   }
   std::size_t total() const noexcept { return block() * outer(); }
@@ -187,8 +187,8 @@ void accumulate_grid_products(const View& pattern, const WeightScale& weights, c
   constexpr int F = GridFactors<Dim>::kFactors;
   const std::size_t n = pattern.size(), B = GridFactors<Dim>::chunk;
   std::vector<double> x(static_cast<std::size_t>(Dim) * B), w(B), scale(B), rc(B), rs(B);
-  std::array<std::vector<double>, F> table;
-  for (int f = 0; f < F; ++f) table[f].resize(static_cast<std::size_t>(2 * g.count[f]) * B);
+  std::array<std::vector<double>, std::size_t{F}> table;
+  for (std::size_t f = 0; f < F; ++f) table[f].resize(static_cast<std::size_t>(2 * g.count[f]) * B);
   RowMajorMatrix weighted;
   std::vector<double> products(g.total());
   using Table = Eigen::Map<const RowMajorMatrix, Eigen::Unaligned, Eigen::OuterStride<>>;
@@ -198,9 +198,9 @@ void accumulate_grid_products(const View& pattern, const WeightScale& weights, c
     const std::size_t begin = chunk * B, b = std::min(B, n - begin);
     const auto depth = static_cast<Eigen::Index>(b);  // a short last chunk costs only its points
     for (int j = 0; j < Dim; ++j)
-      for (std::size_t i = 0; i < b; ++i) x[j * B + i] = pattern.coordinate(j, begin + i);
+      for (std::size_t i = 0; i < b; ++i) x[static_cast<std::size_t>(j) * B + i] = pattern.coordinate(j, begin + i);
     for (std::size_t i = 0; i < b; ++i) w[i] = weights.scale(pattern.weight(begin + i));
-    for (int f = 0; f < F; ++f)
+    for (std::size_t f = 0; f < F; ++f)
       trig_table(&x[static_cast<std::size_t>(g.axis[f]) * B], b, g.step[f], g.count[f], table[f].data(), B,
                  rc.data(), rs.data(), GridFactors<Dim>::anchor);
 
@@ -209,7 +209,7 @@ void accumulate_grid_products(const View& pattern, const WeightScale& weights, c
       // Weights times the rows of the outer factors selected by o.
       std::copy(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(b), scale.begin());
       std::size_t rest = o;
-      for (int f = 2; f < F; ++f) {
+      for (std::size_t f = 2; f < F; ++f) {
         const std::size_t r = rest % static_cast<std::size_t>(2 * g.count[f]);
         rest /= static_cast<std::size_t>(2 * g.count[f]);
         const double* const t = table[f].data() + r * B;
@@ -281,9 +281,9 @@ void assemble_grid_spectrum(const CompensatedArray& P, const GridFactors<Dim>& g
       double re = 0.0, im = 0.0;
       for (unsigned T = 0; T < (1u << Dim); ++T) {
         // Index of P_T(|k|) and the factor (−i)^{|T|} Π_{j∈T} σ_j.
-        std::size_t r[Dim];
+        std::size_t r[std::size_t{Dim}];
         double cr = 1.0, ci = 0.0;
-        for (int j = 0; j < Dim; ++j) {
+        for (std::size_t j = 0; j < Dim; ++j) {
           const std::size_t kappa = static_cast<std::size_t>(k[j] < 0 ? -k[j] : k[j]);
           const bool sine = (T >> j) & 1u;
           r[j] = kappa + (sine ? static_cast<std::size_t>(g.count[j]) : 0);
@@ -295,7 +295,7 @@ void assemble_grid_spectrum(const CompensatedArray& P, const GridFactors<Dim>& g
           }
         }
         std::size_t o = 0;
-        for (int j = Dim - 1; j >= 2; --j) o = o * static_cast<std::size_t>(2 * g.count[j]) + r[j];
+        for (std::size_t j = Dim - 1; j >= 2; --j) o = o * static_cast<std::size_t>(2 * g.count[j]) + r[j];
         const double p = P.value(r[0] + rows * r[1] + block * o);
         re += cr * p;
         im += ci * p;
@@ -316,18 +316,18 @@ class AxisArrays {
       : n_(pattern.size()), uniform_(pattern.weight(0)), weights_(pattern.weight_data()) {
     const auto& points = pattern.points();
     if (points.innerStride() == 1) {
-      for (int j = 0; j < Dim; ++j) axis_[j] = points.data() + j * points.outerStride();
+      for (int j = 0; j < Dim; ++j) axis_[static_cast<std::size_t>(j)] = points.data() + j * points.outerStride();
     } else {
       check_allocation(n_, Dim * sizeof(double), "a by-axis copy of the pattern");
       copy_.resize(static_cast<std::size_t>(Dim) * n_);
       for (int j = 0; j < Dim; ++j) {
         for (std::size_t i = 0; i < n_; ++i) copy_[static_cast<std::size_t>(j) * n_ + i] = pattern.coordinate(j, i);
-        axis_[j] = copy_.data() + static_cast<std::size_t>(j) * n_;
+        axis_[static_cast<std::size_t>(j)] = copy_.data() + static_cast<std::size_t>(j) * n_;
       }
     }
   }
   std::size_t size() const noexcept { return n_; }
-  const double* axis(int j) const noexcept { return axis_[j]; }
+  const double* axis(int j) const noexcept { return axis_[static_cast<std::size_t>(j)]; }
   /// The weights, or null when every weight is `uniform_weight()`.
   const double* weights() const noexcept { return weights_; }
   double uniform_weight() const noexcept { return uniform_; }
@@ -336,7 +336,7 @@ class AxisArrays {
   std::size_t n_;
   double uniform_;
   const double* weights_ = nullptr;
-  std::array<const double*, Dim> axis_{};
+  std::array<const double*, std::size_t{Dim}> axis_{};
   std::vector<double> copy_;
 };
 
@@ -352,7 +352,7 @@ std::complex<double> spectrum_at(const double* omega, const AxisArrays<Dim>& pat
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
     const std::size_t b = std::min(kChunk, n - begin);
     for (std::size_t i = 0; i < b; ++i) {
-      double x[Dim];
+      double x[std::size_t{Dim}];
       for (int j = 0; j < Dim; ++j) x[j] = pattern.axis(j)[begin + i];
       t[i] = phase<Dim>(omega, x);
     }
@@ -406,7 +406,7 @@ Eigen::VectorXcd direct_spectrum(const Pattern& pattern, const FrequencyList<Dim
 #pragma omp parallel for schedule(static)
 #endif
   for (std::ptrdiff_t m = 0; m < static_cast<std::ptrdiff_t>(frequencies.size()); ++m) {
-    double omega[Dim];
+    double omega[std::size_t{Dim}];
     for (int j = 0; j < Dim; ++j) omega[j] = frequencies.component(j, static_cast<std::size_t>(m));
     out[m] = weights.restore(detail::spectrum_at<Dim>(omega, arrays, weights));
   }

@@ -123,14 +123,14 @@ class FastSpectrum {
       // on the line k_0 = 0 when −k comes first: so the output is exactly Hermitian.
       bool mirror = k[0] < 0;
       if (k[0] == 0)
-        for (int j = 1; j < Dim; ++j)
+        for (std::size_t j = 1; j < Dim; ++j)
           if (k[j] != 0) {
             mirror = k[j] < 0;
             break;
           }
       std::int64_t index = 0;
       double factor = 1.0;
-      for (int j = Dim - 1; j >= 0; --j) {
+      for (std::size_t j = Dim; j-- > 0;) {
         const std::int64_t kj = mirror ? -k[j] : k[j];
         const std::int64_t wrapped = kj < 0 ? kj + n : kj;
         index = index * (j == 0 ? half : n) + wrapped;

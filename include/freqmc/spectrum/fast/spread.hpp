@@ -45,11 +45,11 @@ void spread_slab(const SortedPoints<Dim>& pts, std::size_t first, std::size_t la
   const int degree = poly.degree;
   const double* const c = poly.coefficients.data();
   const std::int64_t P = layout.padded, H = layout.halo, row_cells = layout.row_cells();
-  Taps kern[Dim][kBatch];
+  Taps kern[std::size_t{Dim}][kBatch];
   for (std::size_t i = first; i < last; i += kBatch) {
     const int m = static_cast<int>(std::min<std::size_t>(kBatch, last - i));
     std::int64_t index[kBatch] = {};
-    double offset[Dim][kBatch] = {};
+    double offset[std::size_t{Dim}][kBatch] = {};
     for (int b = 0; b < m; ++b)
       for (int j = 0; j < Dim; ++j) {
         const Tap t = leftmost_tap(pts.x(j, i + static_cast<std::size_t>(b)), n, half);
