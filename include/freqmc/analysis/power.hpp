@@ -490,7 +490,7 @@ void write_csv(std::ostream& out, const PowerSpectrum<Dim>& p) {
   out << "power\n";
   for (std::size_t f = 0; f < p.size(); ++f) {
     const Frequency<Dim> k = p.grid().frequency(f);
-    for (int j = 0; j < Dim; ++j) out << k[j] << ',';
+    for (std::size_t j = 0; j < Dim; ++j) out << k[j] << ',';
     out << p[f] << '\n';
   }
 }

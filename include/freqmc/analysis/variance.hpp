@@ -96,7 +96,7 @@ struct PoissonMoments {
   }
   std::size_t N;
   bool stationary() const noexcept { return true; }
-  std::array<std::int64_t, Dim> period() const noexcept { return {}; }
+  std::array<std::int64_t, std::size_t{Dim}> period() const noexcept { return {}; }
   std::complex<double> mean(const Frequency<Dim>& k) const noexcept { return max_norm<Dim>(k) == 0 ? 1.0 : 0.0; }
   std::complex<double> covariance(const Frequency<Dim>& k, const Frequency<Dim>& l) const noexcept {
     return k == l && max_norm<Dim>(k) != 0 ? 1.0 / static_cast<double>(N) : 0.0;
@@ -115,8 +115,8 @@ struct JitteredMoments {
   JitteredMoments(std::int64_t strata) : n(strata) { detail::check_strata(n, "JitteredMoments: strata per axis n"); }
   std::int64_t n;
   bool stationary() const noexcept { return false; }
-  std::array<std::int64_t, Dim> period() const noexcept {
-    std::array<std::int64_t, Dim> p;
+  std::array<std::int64_t, std::size_t{Dim}> period() const noexcept {
+    std::array<std::int64_t, std::size_t{Dim}> p;
     p.fill(n);
     return p;
   }
@@ -142,7 +142,7 @@ struct JitteredMoments {
       return t / cells();
     }
     Frequency<Dim> d;
-    for (int j = 0; j < Dim; ++j) {
+    for (std::size_t j = 0; j < Dim; ++j) {
       d[j] = k[j] - l[j];
       if (!detail::divides(n, d[j])) return 0.0;
     }
@@ -167,8 +167,8 @@ struct LatinHypercubeMoments {
   LatinHypercubeMoments(std::int64_t points) : N(points) { detail::check_strata(N, "LatinHypercubeMoments: points N"); }
   std::int64_t N;
   bool stationary() const noexcept { return false; }
-  std::array<std::int64_t, Dim> period() const noexcept {
-    std::array<std::int64_t, Dim> p;
+  std::array<std::int64_t, std::size_t{Dim}> period() const noexcept {
+    std::array<std::int64_t, std::size_t{Dim}> p;
     p.fill(N);
     return p;
   }
@@ -184,7 +184,7 @@ struct LatinHypercubeMoments {
     const double n = static_cast<double>(N);
     if (k == l) return variance(k);
     std::complex<double> pair = 1.0;
-    for (int j = 0; j < Dim; ++j) {
+    for (std::size_t j = 0; j < Dim; ++j) {
       const double both = detail::divides(N, k[j]) && detail::divides(N, l[j]) ? n * n : 0.0;
       const double diff = detail::divides(N, k[j] - l[j]) ? n : 0.0;
       if (both - diff == 0.0) {
@@ -205,9 +205,10 @@ struct LatinHypercubeMoments {
   /// 16/π⁴ < 1/2): no cancellation.
   double variance(const Frequency<Dim>& k) const noexcept {
     const double n = static_cast<double>(N);
-    int moving = 0, axis = 0;
+    int moving = 0;
+    std::size_t axis = 0;
     double product = 1.0;
-    for (int j = 0; j < Dim; ++j) {
+    for (std::size_t j = 0; j < Dim; ++j) {
       if (k[j] == 0) continue;
       if (detail::divides(N, k[j])) return 1.0 / n;
       ++moving, axis = j;
@@ -236,7 +237,7 @@ struct FixedPatternMoments {
     detail::require_pattern<Pattern>();
   }
   bool stationary() const noexcept { return true; }  // no randomness: no cross terms
-  std::array<std::int64_t, Dim> period() const noexcept { return {}; }
+  std::array<std::int64_t, std::size_t{Dim}> period() const noexcept { return {}; }
   /// Ŝ(k) on the grid the model was made for; refused outside it.
   std::complex<double> mean(const Frequency<Dim>& k) const {
     if (!spectrum.grid().contains(k))
@@ -258,7 +259,7 @@ struct ShiftedMoments {
   static constexpr int dimension = Model::dimension;
   Model base;
   bool stationary() const noexcept { return true; }
-  std::array<std::int64_t, dimension> period() const noexcept { return {}; }
+  std::array<std::int64_t, std::size_t{dimension}> period() const noexcept { return {}; }
   std::complex<double> mean(const Frequency<dimension>& k) const {
     return max_norm<dimension>(k) == 0 ? base.mean(k) : 0.0;
   }
@@ -327,17 +328,17 @@ VariancePrediction predicted_variance(const Model& model, const F& f, const Freq
     }
     // k' = k + period ⊙ m for every m with k' in the grid.
     Frequency<Dim> m, lo, hi;
-    for (int j = 0; j < Dim; ++j) {
+    for (std::size_t j = 0; j < Dim; ++j) {
       lo[j] = -((k[j] + K) / period[j]);
       hi[j] = (K - k[j]) / period[j];
       m[j] = lo[j];
     }
     for (;;) {
       Frequency<Dim> l;
-      for (int j = 0; j < Dim; ++j) l[j] = k[j] + period[j] * m[j];
+      for (std::size_t j = 0; j < Dim; ++j) l[j] = k[j] + period[j] * m[j];
       const std::complex<double> fl = fk[grid.index(l)];
       if (fl != 0.0) variance.add((fk[a] * std::conj(fl) * std::conj(model.covariance(k, l))).real());
-      int j = 0;
+      std::size_t j = 0;
       while (j < Dim && m[j] == hi[j]) m[j] = lo[j], ++j;
       if (j == Dim) break;
       ++m[j];
