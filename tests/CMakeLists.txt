@@ -116,6 +116,17 @@ add_test(NAME "compiles: samplers without Eigen or exceptions"
     ${CMAKE_CURRENT_BINARY_DIR}/renderer_only)
 set_tests_properties("compiles: samplers without Eigen or exceptions" PROPERTIES PASS_REGULAR_EXPRESSION "every value in")
 
+# A project that adds freqmc by add_subdirectory or FetchContent gets its headers as -I,
+# under its own warnings: every header, and the public templates instantiated, with
+# -Wconversion -Wsign-conversion -Wshadow and the rest as errors, in C++17 and C++20
+# (header_warnings.sh; about a minute per compiler).
+if(TARGET freqmc::fftw)
+  add_test(NAME "compiles: every header without warnings under -Wconversion"
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/header_warnings.sh ${CMAKE_CXX_COMPILER} c++17 c++20)
+  set_tests_properties("compiles: every header without warnings under -Wconversion" PROPERTIES
+    PASS_REGULAR_EXPRESSION "compile without warnings" TIMEOUT 600)
+endif()
+
 # Consumers: a tiny project using freqmc through find_package after install, and
 # one through add_subdirectory.
 set(consumer_build "${CMAKE_CURRENT_BINARY_DIR}/consumer")
