@@ -77,8 +77,9 @@ struct ComponentsText {
 };
 template <class Vector, int Dim>
 void append_part(std::string& out, const ComponentsText<Vector, Dim>& t) {
+  using Index = decltype(t.v.size());  // std::size_t for std::array, Eigen::Index for Eigen
   out += '(';
-  for (int j = 0; j < Dim; ++j) {
+  for (Index j = 0; j < static_cast<Index>(Dim); ++j) {
     if (j > 0) out += ", ";
     append_part(out, t.v[j]);
   }
