@@ -156,6 +156,10 @@ void sampler(const Sampler& s) {
   (void)samplers::pixel_pattern<2>(s, samplers::Pixel::at(1, 2), 16);
   (void)samplers::pixel_pattern<3>(s, samplers::Pixel::at(1, 2), 16, samplers::consecutive_dimensions<3>(4));
   (void)expected_power(samplers::pixel_patterns<2>(s), 16, FrequencyGrid<2>(4), 0, 2);
+  (void)s.pair(samplers::Pixel::at(1, 2), 3, 1);
+  (void)s.pair_float(samplers::Pixel::at(1, 2), 3, 1);
+  (void)s.value_float(samplers::Pixel::at(1, 2), 3, 1);
+  (void)s.value_bits(samplers::Pixel::at(1, 2), 3, 1);
 }
 
 [[maybe_unused]] void instantiate() {
