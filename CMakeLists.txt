@@ -82,12 +82,23 @@ if(PROJECT_IS_TOP_LEVEL)
   if(DOXYGEN_FOUND)
     set(DOXYGEN_PROJECT_NAME "freqmc")
     set(DOXYGEN_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/docs")
-    set(DOXYGEN_EXTRACT_ALL YES)
+    # Only what is documented is extracted, so that Doxygen names every public function,
+    # class or member without a comment and every function whose parameters are not all
+    # documented (@param), or whose result is not (@return).
+    set(DOXYGEN_EXTRACT_ALL NO)
     set(DOXYGEN_EXCLUDE_PATTERNS "*/detail/*")
     set(DOXYGEN_EXCLUDE_SYMBOLS "detail" "*::detail::*")
     set(DOXYGEN_USE_MDFILE_AS_MAINPAGE "${PROJECT_SOURCE_DIR}/README.md")
     set(DOXYGEN_GENERATE_LATEX NO)
-    set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)
+    set(DOXYGEN_WARN_IF_UNDOCUMENTED YES)
+    set(DOXYGEN_WARN_NO_PARAMDOC YES)
+    # One comment before a group (@{ … @}) documents each member in it: a const and a
+    # non-const overload.
+    set(DOXYGEN_DISTRIBUTE_GROUP_DOC YES)
+    # The annotations read as what a host build compiles.
+    set(DOXYGEN_MACRO_EXPANSION YES)
+    set(DOXYGEN_EXPAND_ONLY_PREDEF YES)
+    set(DOXYGEN_PREDEFINED "FREQMC_HOST_DEVICE=" "FREQMC_NOEXCEPT=noexcept")
     doxygen_add_docs(docs "${PROJECT_SOURCE_DIR}/include/freqmc" "${PROJECT_SOURCE_DIR}/README.md"
       COMMENT "The API reference, into ${PROJECT_BINARY_DIR}/docs/html")
   endif()
