@@ -22,6 +22,7 @@
 
 namespace freqmc {
 
+/// A point x ∈ [0,1)^Dim of the unit torus.
 template <int Dim>
 using Point = Eigen::Matrix<double, Dim, 1>;
 
@@ -92,15 +93,21 @@ template <int Dim>
 class SamplingPatternView;
 
 /// An owning weighted-Dirac pattern.
+/// @tparam Dim the dimension, at least 1.
 template <int Dim>
 class SamplingPattern {
   static_assert(Dim >= 1, "freqmc: a SamplingPattern needs a positive dimension");
 
  public:
+/// The dimension, Dim.
   static constexpr int dimension = Dim;
+/// The points x_i, one per column, each axis contiguous.
   using Points = PointMatrix<Dim>;
 
   /// Points with uniform weights 1/N.
+/// @param points the Dim × N points x_i.
+/// @pre N ≥ 1 (throws freqmc::invalid_argument).
+/// @pre every coordinate is finite and lies in [0, 1) (throws freqmc::invalid_argument).
   explicit SamplingPattern(Points points) : points_(std::move(points)), uniform_(true) {
     detail::check_size(size());
     weights_ = Eigen::VectorXd::Constant(points_.cols(), 1.0 / static_cast<double>(size()));
@@ -109,6 +116,11 @@ class SamplingPattern {
 
   /// Points with explicit weights w_i (any finite reals: negative weights occur in
   /// quadrature, weights that do not sum to 1 in unnormalized importance sampling).
+/// @param points the Dim × N points x_i.
+/// @param weights the N weights w_i.
+/// @pre N ≥ 1 and weights.size() = N (throws freqmc::invalid_argument).
+/// @pre every coordinate is finite and lies in [0, 1) (throws freqmc::invalid_argument).
+/// @pre every weight is finite, and so is Σ_i |w_i| (throws freqmc::invalid_argument).
   SamplingPattern(Points points, Eigen::VectorXd weights)
       : points_(std::move(points)), weights_(std::move(weights)), uniform_(false) {
     detail::check_size(size());
@@ -117,27 +129,48 @@ class SamplingPattern {
     validate();
   }
 
+/// @return the number of points N.
   std::size_t size() const noexcept { return static_cast<std::size_t>(points_.cols()); }
+/// @return the Dim × N points.
   const Points& points() const noexcept { return points_; }
+/// @return the N weights.
   const Eigen::VectorXd& weights() const noexcept { return weights_; }
   /// Coordinate `axis` of point i, weight i, point i: unchecked (FREQMC_ASSERT).
+  /// @param axis the axis j.
+  /// @param i the point's index.
+  /// @pre 0 ≤ axis < Dim and i < size() (FREQMC_ASSERT).
+  /// @return coordinate j of x_i.
   double coordinate(int axis, std::size_t i) const {
     FREQMC_ASSERT(axis >= 0 && axis < Dim && i < size());
     return points_(axis, static_cast<Eigen::Index>(i));
   }
+  /// Weight i, unchecked.
+  /// @param i the point's index.
+  /// @pre i < size() (FREQMC_ASSERT).
+  /// @return w_i.
   double weight(std::size_t i) const {
     FREQMC_ASSERT(i < size());
     return weights_[static_cast<Eigen::Index>(i)];
   }
+  /// Point i, unchecked.
+  /// @param i the point's index.
+  /// @pre i < size() (FREQMC_ASSERT).
+  /// @return x_i.
   Point<Dim> point(std::size_t i) const {
     FREQMC_ASSERT(i < size());
     return points_.col(static_cast<Eigen::Index>(i));
   }
   /// Point i; throws for i ≥ size().
+  /// @param i the point's index.
+  /// @pre i < size() (throws freqmc::invalid_argument).
+  /// @return x_i.
   Point<Dim> at(std::size_t i) const { return point(detail::checked_point_index(i, size())); }
   /// True when built without explicit weights (every weight is 1/N).
+  /// @return whether the weights are uniform.
   bool uniform_weights() const noexcept { return uniform_; }
 
+  /// A view of this pattern's points and weights, without a copy or a check.
+  /// @return a view over this pattern's own buffers (the pattern must outlive it).
   SamplingPatternView<Dim> view() const noexcept;
 
  private:
@@ -153,18 +186,30 @@ class SamplingPattern {
 
 /// A non-owning pattern over a caller's buffers (no copy). The buffers must
 /// outlive the view. `weights` may be null: uniform weights 1/N.
+/// @tparam Dim the dimension, at least 1.
 template <int Dim>
 class SamplingPatternView {
   static_assert(Dim >= 1, "freqmc: a SamplingPatternView needs a positive dimension");
 
  public:
+/// The dimension, Dim.
   static constexpr int dimension = Dim;
+/// The caller's points as a Dim × N matrix (the layout's strides).
   using Points = Eigen::Map<const PointMatrix<Dim>, Eigen::Unaligned,
                             Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>;
 
   /// n points at `points` (n·Dim doubles in `layout`) and, unless `weights` is null,
   /// n weights. Refuses a null point buffer, n = 0, n·Dim doubles beyond any address
   /// space and a layout that is neither enumerator, before reading anything.
+  /// @param points the caller's n·Dim coordinates; they must outlive the view.
+  /// @param n the number of points N.
+  /// @param layout the order of `points` in memory.
+  /// @param weights n weights, or null for uniform weights 1/N; they must outlive the view.
+  /// @pre points is not null, n ≥ 1, n·Dim doubles fit in an address space, and layout is
+  ///      PointLayout::by_axis or by_point (throws freqmc::invalid_argument).
+  /// @pre every coordinate is finite and lies in [0, 1) (throws freqmc::invalid_argument).
+  /// @pre unless null, every weight is finite, and so is Σ_i |w_i| (throws
+  ///      freqmc::invalid_argument).
   SamplingPatternView(const double* points, std::size_t n, PointLayout layout,
                       const double* weights = nullptr)
       : points_(map(points, n, layout)), weights_(weights), uniform_weight_(1.0 / static_cast<double>(n)) {
@@ -172,25 +217,44 @@ class SamplingPatternView {
     if (weights_ != nullptr) detail::check_weights(n, [&](std::size_t i) { return weight(i); });
   }
 
+  /// @return the number of points N.
   std::size_t size() const noexcept { return static_cast<std::size_t>(points_.cols()); }
+  /// @return the Dim × N points, over the caller's buffer.
   const Points& points() const noexcept { return points_; }
   /// Coordinate `axis` of point i, weight i, point i: unchecked (FREQMC_ASSERT).
+  /// @param axis the axis j.
+  /// @param i the point's index.
+  /// @pre 0 ≤ axis < Dim and i < size() (FREQMC_ASSERT).
+  /// @return coordinate j of x_i.
   double coordinate(int axis, std::size_t i) const {
     FREQMC_ASSERT(axis >= 0 && axis < Dim && i < size());
     return points_(axis, static_cast<Eigen::Index>(i));
   }
+  /// Weight i, unchecked.
+  /// @param i the point's index.
+  /// @pre i < size() (FREQMC_ASSERT).
+  /// @return w_i (1/N when the weights are uniform).
   double weight(std::size_t i) const {
     FREQMC_ASSERT(i < size());
     return weights_ != nullptr ? weights_[i] : uniform_weight_;
   }
+  /// Point i, unchecked.
+  /// @param i the point's index.
+  /// @pre i < size() (FREQMC_ASSERT).
+  /// @return x_i.
   Point<Dim> point(std::size_t i) const {
     FREQMC_ASSERT(i < size());
     return points_.col(static_cast<Eigen::Index>(i));
   }
   /// Point i; throws for i ≥ size().
+  /// @param i the point's index.
+  /// @pre i < size() (throws freqmc::invalid_argument).
+  /// @return x_i.
   Point<Dim> at(std::size_t i) const { return point(detail::checked_point_index(i, size())); }
+  /// @return whether the weights are uniform (no weight array: 1/N each).
   bool uniform_weights() const noexcept { return weights_ == nullptr; }
   /// The caller's weight array, or null when the weights are uniform (1/N each).
+  /// @return the weight array or null.
   const double* weight_data() const noexcept { return weights_; }
 
  private:

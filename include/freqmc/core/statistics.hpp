@@ -24,6 +24,10 @@ namespace freqmc {
 /// beyond about 1e77 makes M4 overflow) is refused and leaves the accumulator as it was.
 class RunningMoments {
  public:
+  /// Adds one value (Welford's update, with Terriberry's for M3 and M4).
+  /// @param x the value.
+  /// @pre x is finite, fewer than 2^64 − 1 values were added, and the update keeps every
+  ///      moment finite (throws freqmc::invalid_argument, the accumulator unchanged).
   void add(double x) {
     if (!std::isfinite(x)) detail::fail("RunningMoments: value ", x, " is not finite");
     if (n_ == ~std::uint64_t{0}) detail::fail("RunningMoments: the count would pass 2^64 − 1");
@@ -46,6 +50,9 @@ class RunningMoments {
   }
 
   /// This accumulator becomes the one of both samples (Pébay 2008, eqs. 2.1–2.4 for p ≤ 4).
+  /// @param o the other sample's accumulator.
+  /// @pre the counts sum to at most 2^64 − 1 and the merged moments are finite (throws
+  ///      freqmc::invalid_argument, the accumulator unchanged).
   void merge(const RunningMoments& o) {
     if (o.n_ == 0) return;
     if (n_ == 0) {
@@ -66,21 +73,28 @@ class RunningMoments {
     commit(n_ + o.n_, mean, m2, m3, m4);
   }
 
+  /// @return the number of values n.
   std::uint64_t count() const noexcept { return n_; }
+  /// @return the sample mean (0 for no values).
   double mean() const noexcept { return mean_; }
   /// The unbiased sample variance (0 for fewer than two values).
+  /// @return M2/(n − 1).
   double variance() const noexcept { return n_ > 1 ? m2_ / static_cast<double>(n_ - 1) : 0.0; }
   /// The standard error of the mean, √(variance/n); +∞ for fewer than two values (one
   /// value says nothing of its spread).
+  /// @return √(variance()/n).
   double standard_error() const noexcept {
     return n_ > 1 ? std::sqrt(variance() / static_cast<double>(n_)) : HUGE_VAL;
   }
   /// The third central moment μ3 (biased estimate M3/n).
+  /// @return M3/n (0 for no values).
   double third_moment() const noexcept { return n_ > 0 ? m3_ / static_cast<double>(n_) : 0.0; }
   /// The fourth central moment μ4 (biased estimate M4/n).
+  /// @return M4/n (0 for no values).
   double fourth_moment() const noexcept { return n_ > 0 ? m4_ / static_cast<double>(n_) : 0.0; }
   /// The standard error of the sample variance, from its asymptotic variance
   /// (μ4 − σ⁴(n−3)/(n−1))/n; +∞ for fewer than four values.
+  /// @return √max(0, (μ4 − s⁴(n−3)/(n−1))/n), s² = variance(); +∞ where that is not finite.
   double variance_standard_error() const noexcept {
     if (n_ < 4) return HUGE_VAL;
     const double n = static_cast<double>(n_), s2 = variance();
@@ -90,13 +104,22 @@ class RunningMoments {
 
   /// The raw sums, for serialization: (n, mean, M2, M3, M4).
   struct State {
+    /// The count n.
     std::uint64_t n;
+    /// @{
+    /// The mean and the central sums M2 = Σ(x − mean)², M3 = Σ(x − mean)³, M4 = Σ(x − mean)⁴.
     double mean, m2, m3, m4;
+    /// @}
   };
+  /// @return the raw sums (n, mean, M2, M3, M4).
   State state() const noexcept { return {n_, mean_, m2_, m3_, m4_}; }
   /// Restores a serialized state; refuses one that no sample has: a moment that is not
   /// finite, M2 or M4 negative, or moments without values (n = 0 needs all zero, n = 1
   /// needs M2 = M3 = M4 = 0).
+  /// @param s a state that state() gave.
+  /// @pre mean, M2, M3, M4 finite, M2 ≥ 0, M4 ≥ 0; n = 0 with all zero, n = 1 with
+  ///      M2 = M3 = M4 = 0 (throws freqmc::invalid_argument).
+  /// @return the accumulator of that state.
   static RunningMoments from_state(const State& s) {
     const char* names[] = {"mean", "M2", "M3", "M4"};
     const double values[] = {s.mean, s.m2, s.m3, s.m4};
@@ -129,8 +152,11 @@ class RunningMoments {
 
 /// A two-sided normal quantile z with P(|Z| > z) = alpha, for alpha in [1e-300, 1):
 /// the root of g(z) = log erfc(z/√2) − log alpha by Newton's method (erfc is in
-/// <cmath>; g is nearly linear in z², so a dozen steps reach u where Newton on erfc
+/// `<cmath>`; g is nearly linear in z², so a dozen steps reach u where Newton on erfc
 /// itself would crawl at small alpha). Relative error of P(|Z| > z): ~10^-14 at 1e-300.
+/// @param alpha the two-sided significance level.
+/// @pre 1e-300 ≤ alpha < 1 (throws freqmc::invalid_argument).
+/// @return z with erfc(z/√2) = alpha.
 inline double normal_quantile(double alpha) {
   if (!(alpha >= 1e-300 && alpha < 1.0))
     detail::fail("significance level alpha = ", alpha, " must lie in [1e-300, 1)");

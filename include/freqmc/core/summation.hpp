@@ -15,11 +15,18 @@
 
 namespace freqmc {
 
+/// A sum of doubles by Neumaier's compensated summation: the running sum and the sum
+/// of its rounding errors, kept apart.
 class CompensatedSum {
  public:
+  /// The empty sum, 0.
   constexpr CompensatedSum() noexcept = default;
+  /// A sum that starts at `value`.
+  /// @param value the first term.
   explicit constexpr CompensatedSum(double value) noexcept : sum_(value) {}
 
+  /// Adds a term.
+  /// @param x the term.
   void add(double x) noexcept {
     const double t = sum_ + x;
     // The rounding error of sum_ + x, exactly (Fast2Sum on the larger operand). When
@@ -30,14 +37,20 @@ class CompensatedSum {
     correction_ += std::isfinite(t) ? e : 0.0;
     sum_ = t;
   }
+  /// This sum becomes the sum of both: other's running sum, then its correction, added.
+  /// @param other another sum.
   void merge(const CompensatedSum& other) noexcept {
     add(other.sum_);
     add(other.correction_);
   }
+  /// add(x).
+  /// @param x the term.
+  /// @return this sum.
   CompensatedSum& operator+=(double x) noexcept {
     add(x);
     return *this;
   }
+  /// @return the running sum plus its correction.
   double value() const noexcept { return sum_ + correction_; }
 
  private:
@@ -48,14 +61,19 @@ class CompensatedSum {
 /// Compensated sum of complex numbers (real and imaginary parts apart).
 class CompensatedComplexSum {
  public:
+  /// Adds a term.
+  /// @param z the term.
   void add(std::complex<double> z) noexcept {
     real_.add(z.real());
     imag_.add(z.imag());
   }
+  /// This sum becomes the sum of both (CompensatedSum::merge on each part).
+  /// @param other another sum.
   void merge(const CompensatedComplexSum& other) noexcept {
     real_.merge(other.real_);
     imag_.merge(other.imag_);
   }
+  /// @return the sum.
   std::complex<double> value() const noexcept { return {real_.value(), imag_.value()}; }
 
  private:
@@ -75,6 +93,9 @@ inline double rounded_up(double bound, double operations) noexcept {
 }  // namespace detail
 
 /// Compensated sum of x[0..n).
+/// @param x n doubles (may be null when n = 0).
+/// @param n the number of terms.
+/// @return Σ_i x_i by CompensatedSum.
 inline double compensated_sum(const double* x, std::size_t n) noexcept {
   CompensatedSum s;
   for (std::size_t i = 0; i < n; ++i) s.add(x[i]);

@@ -11,6 +11,8 @@
 #include <cassert>
 
 #ifndef FREQMC_HOST_DEVICE
+/// The annotation of the functions device code may call: empty by default; a CUDA or
+/// HIP build defines it (to __host__ __device__) before including any header.
 #define FREQMC_HOST_DEVICE
 #endif
 
