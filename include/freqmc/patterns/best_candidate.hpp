@@ -446,7 +446,9 @@ namespace patterns {
 template <int Dim = 2>
 struct BestCandidate {
   static_assert(Dim == 2, "freqmc: best-candidate sampling is implemented in 2 dimensions");
+  /// The dimension, 2.
   static constexpr int dimension = Dim;
+  /// Names the stream (s, r, 0) of realization r.
   std::uint64_t seed = 0;
   /// m: candidates per point already placed (point i is the best of m·i). Mitchell's
   /// rule makes the number of candidates grow with the number of points, so that the
@@ -462,6 +464,14 @@ struct BestCandidate {
   /// grows with m; Mitchell's rule needs a few.
   static constexpr unsigned max_candidates_per_point = 1024;
 
+  /// @param N the number of points.
+  /// @param realization the realization r.
+  /// @pre 1 ≤ N ≤ max_size = 2^28 and 1 ≤ candidates_per_point ≤ max_candidates_per_point
+  ///      (throws freqmc::invalid_argument).
+  /// @pre N·(64·29 + 24) bytes fit in the address space and in this machine's memory
+  ///      (throws freqmc::invalid_argument).
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return the first N points, weights 1/N.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_size(N);
     if (candidates_per_point == 0 || candidates_per_point > max_candidates_per_point)

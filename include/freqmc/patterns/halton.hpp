@@ -29,11 +29,23 @@ struct Halton {
   static_assert(Dim >= 1, "freqmc: a Halton pattern needs a positive dimension");
   static_assert(Dim <= static_cast<int>(detail::kHaltonDimensions),
                 "freqmc: the Halton sequence has 1024 dimensions (one per prime 2 … 8161)");
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// The sampler seed: realization r is pixel key r of HaltonSampler(seed).
   std::uint64_t seed = 0;
+  /// How the sequence is randomized.
   HaltonRandomization randomization = HaltonRandomization::owen;
+  /// The sequence's dimension of the pattern's axis 0.
   unsigned first_dimension = 0;
 
+  /// @param N the number of points.
+  /// @param realization the realization r (any 64-bit value).
+  /// @pre randomization is one of the three enumerators (throws freqmc::invalid_argument).
+  /// @pre first_dimension + Dim ≤ 1024 (throws freqmc::invalid_argument).
+  /// @pre N ≥ 1, and N·(Dim + 1) doubles fit in the address space and in this machine's memory
+  ///      (throws freqmc::invalid_argument).
+  /// @return points 0 … N − 1, weights 1/N: coordinate j of point i is φ_{p_d}(i),
+  ///         d = first_dimension + j, randomized.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_enum(randomization, 3, "the Halton randomization");
     if (first_dimension > detail::kHaltonDimensions - static_cast<unsigned>(Dim))

@@ -44,17 +44,24 @@ namespace patterns {
 /// p(x) = 1 + a(2x − 1) on [0, 1), |a| < 1: a ramp whose mean is 1.
 class LinearDensity {
  public:
+  /// @param a the slope.
+  /// @pre |a| < 1 (throws freqmc::invalid_argument; NaN too).
   explicit LinearDensity(double a) : a_(a) {
     if (!(std::abs(a) < 1.0)) detail::fail("the linear density's slope a = ", a, " must satisfy |a| < 1");
   }
   /// With explicit fma (2x − 1 is exact): the same bits with or without contraction.
+  /// @param x a point of [0, 1).
+  /// @return p(x) = 1 + a(2x − 1).
   double pdf(double x) const noexcept { return std::fma(a_, 2.0 * x - 1.0, 1.0); }
   /// Root of F(x) = (1 − a)x + a x² = u in the form that does not cancel.
+  /// @param u a uniform value in [0, 1).
+  /// @return x = 2u / ((1 − a) + √((1 − a)² + 4au)), at most the largest double below 1.
   double quantile(double u) const noexcept {
     const double b = 1.0 - a_;
     const double x = 2.0 * u / (b + std::sqrt(std::fma(b, b, 4.0 * a_ * u)));
     return std::min(x, detail::kBelowOne);
   }
+  /// @return the slope a.
   double slope() const noexcept { return a_; }
 
  private:
@@ -71,6 +78,8 @@ class LinearDensity {
 /// fl(b/m)·m ≠ b.
 class PiecewiseConstantDensity {
  public:
+  /// @param values the m bins' values v_b, in any scale.
+  /// @pre m ≥ 1, every v_b finite and ≥ 0, and some v_b > 0 (throws freqmc::invalid_argument).
   explicit PiecewiseConstantDensity(std::vector<double> values) : values_(std::move(values)) {
     if (values_.empty()) detail::fail("a piecewise-constant density needs at least one bin");
     double largest = 0.0;
@@ -91,9 +100,13 @@ class PiecewiseConstantDensity {
     }
     scale_ = static_cast<double>(values_.size()) / total.value();
   }
+  /// @param x a point of [0, 1).
+  /// @return p(x) = m·v_b / Σ_c v_c for the bin b of x.
   double pdf(double x) const noexcept { return values_[bin(x)] * scale_; }
 
   /// The bin b with fl(b/m) ≤ x < fl((b+1)/m).
+  /// @param x a point; below 0 or NaN gives bin 0, at or above 1 the last.
+  /// @return b.
   std::size_t bin(double x) const noexcept {
     const double m = static_cast<double>(values_.size());
     // A first guess from fl(x·m) (clamped; NaN and negative x give 0), then the edges decide.
@@ -103,6 +116,9 @@ class PiecewiseConstantDensity {
     while (b + 1 < values_.size() && x >= edge(b + 1)) ++b;
     return b;
   }
+  /// F⁻¹(u): the bin where the cumulative sum reaches u·Σv, then linear inside it.
+  /// @param u a uniform value in [0, 1).
+  /// @return x in a bin of positive value, fl(b/m) ≤ x < fl((b+1)/m).
   double quantile(double u) const noexcept {
     const double target = u * cumulative_.back();
     auto it = std::upper_bound(cumulative_.begin() + 1, cumulative_.end(), target);
@@ -127,6 +143,7 @@ class PiecewiseConstantDensity {
   double scale_ = 1.0;
 };
 
+/// The form of importance weights (Durand 2011 §2).
 enum class ImportanceWeights {
   unnormalized,     ///< w_i = 1/(N p(x_i)); Ŝ(0) ≠ 1
   self_normalized,  ///< w_i = p(x_i)⁻¹ / Σ_j p(x_j)⁻¹; Ŝ(0) = 1
@@ -140,15 +157,28 @@ enum class ImportanceWeights {
 /// overflow.
 template <class Density, class Base = Poisson<1>>
 struct Importance {
+  /// The dimension, 1.
   static constexpr int dimension = 1;
   static_assert(Base::dimension == 1, "freqmc: importance sampling draws from a 1-D base pattern");
   static_assert(detail::is_density<Density>::value,
                 "freqmc: a Density needs double pdf(double x) const and double quantile(double u) const");
 
+  /// p and F⁻¹.
   Density density;
+  /// The weights' form.
   ImportanceWeights form = ImportanceWeights::unnormalized;
+  /// The generator of the u_i.
   Base base{};
 
+  /// x_i = F⁻¹(u_i) for the points u_i of base(N, realization).
+  /// @param N the number of points, passed to the base.
+  /// @param realization the realization r, passed to the base.
+  /// @pre form is one of the two enumerators (throws freqmc::invalid_argument).
+  /// @pre the base's preconditions (it throws).
+  /// @pre at every sampled point, F⁻¹(u_i) ∈ [0, 1) and p(x_i) positive and finite with
+  ///      1/p(x_i) finite (throws freqmc::invalid_argument); unnormalized weights whose
+  ///      Σ|w_i| overflows are refused too (SamplingPattern).
+  /// @return the points x_i with weights 1/(N p(x_i)) or p(x_i)⁻¹ / Σ_j p(x_j)⁻¹.
   SamplingPattern<1> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_enum(form, 2, "the importance weights' form");
     const SamplingPattern<1> u = base(N, realization);

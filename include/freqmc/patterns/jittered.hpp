@@ -19,9 +19,17 @@ namespace patterns {
 /// offset in the cell being value i of stream (seed, realization, j).
 template <int Dim>
 struct Jittered {
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// Names the streams of the offsets.
   std::uint64_t seed = 0;
 
+  /// @param N the number of points, n^Dim.
+  /// @param realization the realization r.
+  /// @pre N = n^Dim for an integer n ≥ 1, N ≤ 2^40 (a stream's values), and
+  ///      N·(Dim + 1) doubles fit in the address space and in this machine's memory (throws freqmc::invalid_argument).
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return one uniform point in each cell, weights 1/N.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     const std::size_t n = detail::exact_root(N, Dim, "jittered sampling");
     detail::check_stream_count(N, "jittered sampling");

@@ -21,9 +21,17 @@ namespace patterns {
 /// and in-stratum offsets from stream (seed, realization, j).
 template <int Dim>
 struct LatinHypercube {
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// Names the streams of the permutations and the offsets.
   std::uint64_t seed = 0;
 
+  /// @param N the number of points (and of strata per axis).
+  /// @param realization the realization r.
+  /// @pre 1 ≤ N ≤ 2^40 (a stream's values), and N·(Dim + 1) doubles and N indices fit in
+  ///      the address space and in this machine's memory (throws freqmc::invalid_argument).
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return N points, one in each stratum [m/N, (m+1)/N) of every axis, weights 1/N.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_stream_count(N, "Latin hypercube sampling");
     detail::check_pattern_size(N, Dim, sizeof(std::size_t), "Latin hypercube sampling");

@@ -138,6 +138,13 @@ namespace patterns {
 /// The multiplier a of the Korobov lattice of N points in `dimension` dimensions that
 /// minimizes P_2 over a ∈ [1, N/2] with gcd(a, N) = 1 (see the file comment). N ≥ 2,
 /// N²·dimension/2 ≤ 2^32 (a search of at most a few seconds).
+/// P_2(g, N) = −1 + (1/N) Σ_i Π_j (1 + 2π² B_2({i g_j/N})), B_2(x) = x² − x + 1/6
+/// (Sloan & Joe §5.2).
+/// @param N the number of points.
+/// @param dimension the lattice's dimension.
+/// @pre dimension ≥ 1, 2 ≤ N ≤ 65 536 and N·⌊N/2⌋·dimension ≤ 2^32 (throws
+///      freqmc::invalid_argument).
+/// @return the a that minimizes P_2 (the smallest a among values within a relative 1e-12).
 inline std::uint64_t korobov_multiplier(std::size_t N, int dimension) {
   if (dimension < 1) detail::fail("a Korobov lattice needs a positive dimension; got ", dimension);
   if (N < 2) detail::fail("the Korobov search needs N ≥ 2 points; N = ", N);
@@ -185,10 +192,18 @@ inline std::uint64_t korobov_multiplier(std::size_t N, int dimension) {
 /// The Fibonacci lattice of N = F_m points, g = (1, F_{m−1}), optionally shifted.
 /// Not progressive: the points depend on N.
 struct FibonacciLattice {
+  /// The dimension, 2.
   static constexpr int dimension = 2;
   std::uint64_t seed = 0;     ///< names the shift's streams
   bool random_shift = false;  ///< a uniform Cranley–Patterson shift per realization
 
+  /// @param N the number of points, a Fibonacci number F_m.
+  /// @param realization the realization r: the shift's.
+  /// @pre 1 ≤ N ≤ 2^32, N a Fibonacci number (1, 2, 3, 5, 8, …), and 3N doubles fit in
+  ///      the address space and in this machine's memory (throws freqmc::invalid_argument).
+  /// @pre with random_shift, realization ≤ RandomStream::max_realization (throws
+  ///      freqmc::invalid_argument); without, the realization is not used.
+  /// @return x_i = frac(i·(1, F_{m−1})/N + Δ), weights 1/N.
   SamplingPattern<2> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_lattice_size(N, "a Fibonacci lattice");
     const detail::FibonacciBracket f = detail::fibonacci_bracket(N);
@@ -206,11 +221,23 @@ struct FibonacciLattice {
 template <int Dim>
 struct Korobov {
   static_assert(Dim >= 1, "freqmc: a Korobov lattice needs a positive dimension");
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// Names the shift's streams.
   std::uint64_t seed = 0;
+  /// A uniform Cranley–Patterson shift per realization.
   bool random_shift = false;
   std::uint64_t multiplier = 0;  ///< a, coprime with N; 0: the P_2-optimal one
 
+  /// @param N the number of points.
+  /// @param realization the realization r: the shift's.
+  /// @pre 1 ≤ N ≤ 2^32, and N·(Dim + 1) doubles fit in the address space and in this machine's memory
+  ///      (throws freqmc::invalid_argument).
+  /// @pre multiplier coprime with N; or multiplier = 0 and N within korobov_multiplier()'s
+  ///      search (N = 1, or N ≤ 65 536 and N·⌊N/2⌋·Dim ≤ 2^32) (throws freqmc::invalid_argument).
+  /// @pre with random_shift, realization ≤ RandomStream::max_realization (throws
+  ///      freqmc::invalid_argument); without, the realization is not used.
+  /// @return x_i = frac(i·g/N + Δ), g = (1, a, a², …) mod N, weights 1/N.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_lattice_size(N, "a Korobov lattice");
     const auto n = static_cast<std::uint64_t>(N);
@@ -233,11 +260,22 @@ struct Korobov {
 template <int Dim>
 struct RankOneLattice {
   static_assert(Dim >= 1, "freqmc: a rank-1 lattice needs a positive dimension");
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// Names the shift's streams.
   std::uint64_t seed = 0;
+  /// A uniform Cranley–Patterson shift per realization.
   bool random_shift = false;
+  /// g, reduced mod N.
   std::array<std::uint64_t, Dim> generating_vector{};
 
+  /// @param N the number of points.
+  /// @param realization the realization r: the shift's.
+  /// @pre 1 ≤ N ≤ 2^32, and N·(Dim + 1) doubles fit in the address space and in this machine's memory
+  ///      (throws freqmc::invalid_argument).
+  /// @pre with random_shift, realization ≤ RandomStream::max_realization (throws
+  ///      freqmc::invalid_argument); without, the realization is not used.
+  /// @return x_i = frac(i·g/N + Δ), weights 1/N.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_lattice_size(N, "a rank-1 lattice");
     const std::array<double, Dim> shift = random_shift ? detail::lattice_shift<Dim>(seed, realization) : std::array<double, Dim>{};
@@ -257,11 +295,21 @@ struct LatticeSequence {
   static_assert(Dim >= 1, "freqmc: a lattice sequence needs a positive dimension");
   static_assert(Dim <= static_cast<int>(detail::kLatticeSequenceDimensions),
                 "freqmc: the lattice sequence's generating vector has 3600 dimensions");
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// The sampler seed of the shifts: realization r is pixel key r of LatticeSampler(seed).
   std::uint64_t seed = 0;
+  /// A random shift per realization (a 64-bit fixed-point one per dimension).
   bool random_shift = false;
+  /// The sequence's dimension of the pattern's axis 0.
   unsigned first_dimension = 0;
 
+  /// @param N the number of points.
+  /// @param realization the realization r (any 64-bit value; unused without random_shift).
+  /// @pre first_dimension + Dim ≤ 3600 (throws freqmc::invalid_argument).
+  /// @pre N ≥ 1, and N·(Dim + 1) doubles fit in the address space and in this machine's memory
+  ///      (throws freqmc::invalid_argument).
+  /// @return x_i = frac(φ_2(i)·z + Δ), points 0 … N − 1, weights 1/N.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     if (first_dimension > detail::kLatticeSequenceDimensions - static_cast<unsigned>(Dim))
       detail::fail("the lattice sequence has ", detail::kLatticeSequenceDimensions, " dimensions; dimensions ",

@@ -122,14 +122,26 @@ namespace patterns {
 /// the m × n cells and one in each of the N columns and N rows of width 1/N, with
 /// independent shuffles per column and per row.
 struct MultiJittered {
+  /// The dimension, 2.
   static constexpr int dimension = 2;
+  /// Names the streams of the offsets and the shuffles.
   std::uint64_t seed = 0;
   std::size_t columns = 0;  ///< m, a divisor of N; 0: the largest divisor with m² ≤ N
 
   /// The m × n grid used for N points.
+  /// @param N the number of points.
+  /// @pre 1 ≤ N ≤ 2^32, and columns divides N when it is not 0 (throws
+  ///      freqmc::invalid_argument).
+  /// @return m = columns (or the largest divisor of N with m² ≤ N) and n = N/m.
   MultiJitteredShape shape(std::size_t N) const {
     return detail::multi_jittered_shape(N, columns, "multi-jittered sampling");
   }
+  /// @param N the number of points.
+  /// @param realization the realization r.
+  /// @pre as shape(N), and N·3 doubles and 2N indices fit in the address space and in
+  ///      this machine's memory (throws freqmc::invalid_argument).
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return the N points, weights 1/N.
   SamplingPattern<2> operator()(std::size_t N, std::uint64_t realization = 0) const {
     return detail::multi_jittered(seed, realization, N, columns, false);
   }
@@ -138,13 +150,26 @@ struct MultiJittered {
 /// Correlated multi-jittered sampling (Kensler 2013): the same strata as
 /// MultiJittered, with one shuffle shared by all columns and one by all rows.
 struct CorrelatedMultiJittered {
+  /// The dimension, 2.
   static constexpr int dimension = 2;
+  /// Names the streams of the offsets and the shuffles.
   std::uint64_t seed = 0;
   std::size_t columns = 0;  ///< m, a divisor of N; 0: the largest divisor with m² ≤ N
 
+  /// The m × n grid used for N points.
+  /// @param N the number of points.
+  /// @pre 1 ≤ N ≤ 2^32, and columns divides N when it is not 0 (throws
+  ///      freqmc::invalid_argument).
+  /// @return m = columns (or the largest divisor of N with m² ≤ N) and n = N/m.
   MultiJitteredShape shape(std::size_t N) const {
     return detail::multi_jittered_shape(N, columns, "correlated multi-jittered sampling");
   }
+  /// @param N the number of points.
+  /// @param realization the realization r.
+  /// @pre as shape(N), and N·3 doubles and 2N indices fit in the address space and in
+  ///      this machine's memory (throws freqmc::invalid_argument).
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return the N points, weights 1/N.
   SamplingPattern<2> operator()(std::size_t N, std::uint64_t realization = 0) const {
     return detail::multi_jittered(seed, realization, N, columns, true);
   }

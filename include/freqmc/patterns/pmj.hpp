@@ -73,9 +73,18 @@ namespace patterns {
 /// 2^L points is stratified in the 2^L strata of each axis and in the square (L even)
 /// or 2:1 and 1:2 (L odd) grids of 2^L cells. Any N ≤ 2^32; progressive.
 struct PMJ {
+  /// The dimension, 2.
   static constexpr int dimension = 2;
+  /// Names the random choices of the construction (sequences/pmj.hpp).
   std::uint64_t seed = 0;
 
+  /// @param N the number of points.
+  /// @param realization the realization r.
+  /// @pre 1 ≤ N ≤ 2^32, and N points with their work arrays (5 doubles and 4 bytes each)
+  ///      fit in the address space and in this machine's memory (throws
+  ///      freqmc::invalid_argument).
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return the first N points of the sequence, weights 1/N.
   SamplingPattern<2> operator()(std::size_t N, std::uint64_t realization = 0) const {
     std::vector<std::uint64_t> X, Y;
     detail::pmj_checked_generate(detail::PmjVariant::multi_jittered, seed, realization, N, X, Y);
@@ -87,9 +96,18 @@ struct PMJ {
 /// prefix of 2^L points is a (0, L, 2)-net in base 2 — one point in each elementary
 /// interval 2^−i × 2^−(L−i), i = 0 … L. Any N ≤ 2^32; progressive.
 struct PMJ02 {
+  /// The dimension, 2.
   static constexpr int dimension = 2;
+  /// Names the random choices of the construction (sequences/pmj.hpp).
   std::uint64_t seed = 0;
 
+  /// @param N the number of points.
+  /// @param realization the realization r.
+  /// @pre 1 ≤ N ≤ 2^32, and N points with their work arrays (5 doubles and 4 bytes each)
+  ///      fit in the address space and in this machine's memory (throws
+  ///      freqmc::invalid_argument).
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return the first N points of the sequence, weights 1/N.
   SamplingPattern<2> operator()(std::size_t N, std::uint64_t realization = 0) const {
     std::vector<std::uint64_t> X, Y;
     detail::pmj_checked_generate(detail::PmjVariant::zero_two, seed, realization, N, X, Y);

@@ -21,9 +21,16 @@ namespace patterns {
 /// bit for bit. A pattern's first M points do not depend on N (it is progressive).
 template <int Dim>
 struct Poisson {
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// The seed: realization r is pixel r of IndependentSampler(seed).
   std::uint64_t seed = 0;
 
+  /// @param N the number of points.
+  /// @param realization the realization r (any 64-bit value).
+  /// @pre 1 ≤ N ≤ 2^40 (a stream's values), and N·(Dim + 1) doubles fit in the address space and in this machine's memory
+  ///      (throws freqmc::invalid_argument).
+  /// @return N independent uniform points, weights 1/N.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_stream_count(N, "Poisson sampling");
     detail::check_pattern_size(N, Dim, 0, "Poisson sampling");

@@ -318,6 +318,7 @@ namespace patterns {
 /// A Poisson-disk pattern with the radius that made it.
 template <int Dim>
 struct PoissonDiskSample {
+  /// The points, weights 1/N.
   SamplingPattern<Dim> pattern;
   /// The exclusion radius used: every pair of points is at toroidal distance ≥ radius.
   double radius;
@@ -337,7 +338,9 @@ struct PoissonDiskSample {
 template <int Dim>
 struct PoissonDisk {
   static_assert(Dim == 2 || Dim == 3, "freqmc: Poisson-disk sampling is implemented in 2 and 3 dimensions");
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// Names the streams (s, q, ·) of realization q.
   std::uint64_t seed = 0;
   /// The exclusion radius r ∈ (0, 1/2]; 0 chooses it from N.
   double radius = 0.0;
@@ -354,16 +357,25 @@ struct PoissonDisk {
 
   /// The relative radius ρ = r / r_pack(N) of the target-N rule at large N, where
   /// r_pack(N) is the densest packing's spacing, (2/(√3 N))^{1/2} or (√2/N)^{1/3}.
+  /// @return ρ = (C/C_pack)^{1/Dim}, C the measured count constant (0.6150 in 2-D, 0.5755
+  ///         in 3-D) and C_pack = 2/√3 or √2: about 0.730 (2-D), 0.741 (3-D).
   static double relative_radius() { return detail::root<Dim>(detail::kBridsonDensity<Dim> / detail::densest_packing<Dim>()); }
 
   /// r_pack(N) = (2/(√3 N))^{1/2} (2-D) or (√2/N)^{1/3} (3-D): the spacing of N points
   /// in the densest packing of the unit torus.
+  /// @param N the number of points.
+  /// @pre N ≥ 1 (throws freqmc::invalid_argument).
+  /// @return r_pack(N).
   static double packing_radius(std::size_t N) {
     detail::check_size(N);
     return detail::root<Dim>(detail::densest_packing<Dim>() / static_cast<double>(N));
   }
 
   /// A generator with a fixed radius r ∈ (0, 1/2].
+  /// @param r the exclusion radius.
+  /// @param seed the seed.
+  /// @pre 0 < r ≤ 1/2 (throws freqmc::invalid_argument; NaN too).
+  /// @return the generator {seed, r, 30 candidates}.
   static PoissonDisk with_radius(double r, std::uint64_t seed = 0) {
     check_radius(r);
     PoissonDisk g;
@@ -374,12 +386,22 @@ struct PoissonDisk {
 
   /// The radius the target-N rule tries first: a Bridson set (k = 30) of that radius
   /// has about N + 0.6√N + 1 points.
+  /// @param N the number of points.
+  /// @pre N ≥ 1 (throws freqmc::invalid_argument).
+  /// @return min(1/2, (C/T)^{1/Dim}), T = N + 0.6√N + 1, C as in relative_radius().
   static double radius_for(std::size_t N) {
     detail::check_size(N);
     return std::min(0.5, detail::root<Dim>(detail::kBridsonDensity<Dim> / target_count(N)));
   }
 
   /// Bridson's whole set for the fixed radius (its size is random).
+  /// @param realization the realization q.
+  /// @pre radius ≠ 0 and 0 < radius ≤ 1/2 (throws freqmc::invalid_argument).
+  /// @pre 1 ≤ candidates ≤ max_candidates (throws freqmc::invalid_argument).
+  /// @pre the background grid, ⌈√Dim / r⌉^Dim cells, has at most 2^32 − 1 cells and fits
+  ///      in this machine's memory (throws freqmc::invalid_argument).
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return the set, its radius and its size.
   PoissonDiskSample<Dim> maximal(std::uint64_t realization = 0) const {
     if (radius == 0.0) detail::fail("PoissonDisk::maximal needs a fixed radius (use PoissonDisk::with_radius)");
     check_radius(radius);
@@ -389,6 +411,17 @@ struct PoissonDisk {
   }
 
   /// Exactly N points, with the radius used.
+  /// @param N the number of points.
+  /// @param realization the realization q.
+  /// @pre N ≥ 1, 1 ≤ candidates ≤ max_candidates, and 2N·Dim doubles fit in the address
+  ///      space and in this machine's memory (throws freqmc::invalid_argument).
+  /// @pre with a fixed radius: 0 < radius ≤ 1/2, a background grid as for maximal(), and a
+  ///      Bridson set of at least N points (throws freqmc::invalid_argument).
+  /// @pre with radius 0: N ≤ max_size = 2^28, and a set of N points reached within 64
+  ///      attempts, without a third attempt below a quarter of the target or a grid above
+  ///      2^32 − 1 cells (throws freqmc::invalid_argument).
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return N points of one Bridson set, in the order generated, its radius and its size.
   PoissonDiskSample<Dim> sample(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_size(N);
     check_candidates();
@@ -451,6 +484,10 @@ struct PoissonDisk {
     return {SamplingPattern<Dim>(detail::to_matrix<Dim>(points, N)), r, maximal};
   }
 
+  /// @param N the number of points.
+  /// @param realization the realization q.
+  /// @pre as sample() (throws freqmc::invalid_argument).
+  /// @return sample(N, realization).pattern.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     return sample(N, realization).pattern;
   }

@@ -12,6 +12,13 @@
 namespace freqmc {
 namespace patterns {
 
+/// The tensor product: point a + N_1·b is (x_a, y_b), of weight w_a·v_b, so that
+/// Ŝ(k, l) = Ŝ_1(k)·Ŝ_2(l).
+/// @param first the pattern of the first D1 axes, N_1 points.
+/// @param second the pattern of the last D2 axes, N_2 points.
+/// @pre N_1·N_2 fits in Eigen::Index, and N_1·N_2·(D1 + D2 + 1) doubles in the address
+///      space and in this machine's memory (throws freqmc::invalid_argument).
+/// @return the N_1·N_2 points, with explicit weights.
 template <int D1, int D2>
 SamplingPattern<D1 + D2> product(const SamplingPattern<D1>& first, const SamplingPattern<D2>& second) {
   const std::size_t n1 = first.size(), n2 = second.size();

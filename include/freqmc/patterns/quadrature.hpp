@@ -25,7 +25,12 @@
 namespace freqmc {
 namespace patterns {
 
-/// Composite Simpson's rule with n intervals (n even, ≥ 2), wrapped onto the torus.
+/// Composite Simpson's rule with n intervals (n even, ≥ 2), wrapped onto the torus:
+/// Ŝ(k) = (2/3)[n | k] + (1/3) e^{−2πik/n} [n/2 | k] (Durand 2011 §2.5).
+/// @param n the number of intervals, and of points j/n.
+/// @pre n ≥ 2 even, and 2n doubles fit in the address space and in this machine's
+///      memory (throws freqmc::invalid_argument).
+/// @return the points j/n with weights 2h/3 (j even) and 4h/3 (j odd), h = 1/n.
 inline SamplingPattern<1> simpson(std::size_t n) {
   if (n < 2 || n % 2 != 0) detail::fail("composite Simpson needs an even number of intervals n ≥ 2; n = ", n);
   detail::check_pattern_size(n, 1, 0, "composite Simpson");
@@ -41,6 +46,9 @@ inline SamplingPattern<1> simpson(std::size_t n) {
 
 
 /// The n-point Gauss–Legendre rule on [0, 1] (nodes increasing; core/gauss_legendre.hpp).
+/// @param n the number of nodes.
+/// @pre 1 ≤ n ≤ 10^6 (throws freqmc::invalid_argument).
+/// @return the nodes, with the rule's weights.
 inline SamplingPattern<1> gauss_legendre(std::size_t n) {
   const detail::GaussLegendreRule rule = detail::gauss_legendre_rule(n);
   PointMatrix<1> points(1, static_cast<Eigen::Index>(n));
@@ -54,13 +62,21 @@ inline SamplingPattern<1> gauss_legendre(std::size_t n) {
 
 /// Composite Simpson as a generator: (N, realization) → simpson(N); deterministic.
 struct Simpson {
+  /// The dimension, 1.
   static constexpr int dimension = 1;
+  /// @param N the number of intervals, even.
+  /// @pre as simpson(N) (throws freqmc::invalid_argument).
+  /// @return simpson(N), whatever the realization.
   SamplingPattern<1> operator()(std::size_t N, std::uint64_t /*realization*/ = 0) const { return simpson(N); }
 };
 
 /// Gauss–Legendre as a generator: (N, realization) → gauss_legendre(N); deterministic.
 struct GaussLegendre {
+  /// The dimension, 1.
   static constexpr int dimension = 1;
+  /// @param N the number of nodes.
+  /// @pre 1 ≤ N ≤ 10^6 (throws freqmc::invalid_argument).
+  /// @return gauss_legendre(N), whatever the realization.
   SamplingPattern<1> operator()(std::size_t N, std::uint64_t /*realization*/ = 0) const {
     return gauss_legendre(N);
   }

@@ -30,7 +30,12 @@ struct returns_own_dimension<G, std::void_t<decltype(G::dimension), decltype(std
 
 namespace patterns {
 
-/// `pattern` shifted by `shift` (each component in [0, 1)) on the torus.
+/// `pattern` shifted by `shift` (each component in [0, 1)) on the torus:
+/// x_i → (x_i + u) mod 1, so Ŝ'(k) = e^{−2πi k·u} Ŝ(k) (Cranley & Patterson 1976).
+/// @param pattern the pattern.
+/// @param shift the shift u.
+/// @pre 0 ≤ u_j < 1 for every j (throws freqmc::invalid_argument).
+/// @return the shifted points, with the pattern's weights (uniform if its are).
 template <int Dim>
 SamplingPattern<Dim> cranley_patterson(const SamplingPattern<Dim>& pattern, const Point<Dim>& shift) {
   for (int j = 0; j < Dim; ++j)
@@ -51,19 +56,31 @@ SamplingPattern<Dim> cranley_patterson(const SamplingPattern<Dim>& pattern, cons
 /// stream whatever the seeds.
 template <class Generator>
 struct CranleyPatterson {
+  /// The dimension, the generator's.
   static constexpr int dimension = Generator::dimension;
   static_assert(is_pattern_generator_v<Generator>, "freqmc: CranleyPatterson wraps a pattern generator");
   static_assert(detail::returns_own_dimension<Generator>::value,
                 "freqmc: CranleyPatterson's generator must return a SamplingPattern of its own dimension");
 
+  /// The generator shifted.
   Generator base{};
+  /// Names the shifts' streams (StreamDomain::shift).
   std::uint64_t seed = 0;
 
+  /// The shift of a realization.
+  /// @param realization the realization r.
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return u, u_j = value 0 of stream (seed, r, j, StreamDomain::shift), uniform on [0, 1).
   Point<dimension> shift(std::uint64_t realization) const {
     Point<dimension> u;
     for (int j = 0; j < dimension; ++j) u[j] = RandomStream(seed, realization, static_cast<std::uint32_t>(j), StreamDomain::shift).uniform(0);
     return u;
   }
+  /// @param N the number of points.
+  /// @param realization the realization r, passed to the generator.
+  /// @pre the generator's preconditions, and realization ≤ RandomStream::max_realization
+  ///      (throws freqmc::invalid_argument).
+  /// @return base(N, r) shifted by shift(r).
   SamplingPattern<dimension> operator()(std::size_t N, std::uint64_t realization = 0) const {
     return cranley_patterson(base(N, realization), shift(realization));
   }

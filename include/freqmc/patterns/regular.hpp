@@ -17,6 +17,13 @@ namespace patterns {
 
 /// n^Dim points on the regular grid, coordinates (i + offset)/n, offset ∈ [0, 1),
 /// each rounded into its own cell [i/n, (i+1)/n).
+/// Ŝ(k) = e^{−2πi offset·Σ_j k_j/n} when n divides every k_j, else 0 (Durand 2011 §2.3).
+/// @param n the points per axis.
+/// @param offset the points' offset in their cells, in cells.
+/// @pre n ≥ 1 and 0 ≤ offset < 1 (throws freqmc::invalid_argument).
+/// @pre n^Dim fits in Eigen::Index, and n^Dim·(Dim + 1) doubles in the address space and
+///      in this machine's memory (throws freqmc::invalid_argument).
+/// @return the n^Dim points, axis 0 fastest, weights 1/n^Dim.
 template <int Dim>
 SamplingPattern<Dim> regular(std::size_t n, double offset = 0.0) {
   if (n == 0) detail::fail("a regular grid needs n > 0 points per axis");
@@ -44,9 +51,16 @@ SamplingPattern<Dim> regular(std::size_t n, double offset = 0.0) {
 /// Deterministic: every realization is the same grid (shift it with CranleyPatterson).
 template <int Dim>
 struct Regular {
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// The points' offset in their cells, in [0, 1): 0 the trapezoid rule, 1/2 the midpoint.
   double offset = 0.0;
 
+  /// @param N the number of points, n^Dim.
+  /// @pre N = n^Dim for an integer n ≥ 1 (throws freqmc::invalid_argument).
+  /// @pre 0 ≤ offset < 1, and the pattern fits in memory as for regular() (throws
+  ///      freqmc::invalid_argument).
+  /// @return regular<Dim>(n, offset), whatever the realization.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t /*realization*/ = 0) const {
     return regular<Dim>(detail::exact_root(N, Dim, "a regular grid"), offset);
   }

@@ -35,12 +35,24 @@ struct Sobol {
   static_assert(Dim >= 1, "freqmc: a Sobol' pattern needs a positive dimension");
   static_assert(Dim <= detail::kSobolDimensions,
                 "freqmc: the Sobol' sequence has 1024 dimensions (Joe and Kuo's direction numbers)");
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// The sequence's length, 2^32 points.
   static constexpr std::uint64_t max_points = std::uint64_t{1} << 32;
+  /// The sampler seed: realization r is pixel key r of SobolSampler(seed).
   std::uint64_t seed = 0;
+  /// How the sequence is randomized.
   SobolRandomization randomization = SobolRandomization::owen_fast;
+  /// The sequence's dimension of the pattern's axis 0.
   unsigned first_dimension = 0;
 
+  /// @param N the number of points.
+  /// @param realization the realization r (any 64-bit value).
+  /// @pre randomization is one of the four enumerators (throws freqmc::invalid_argument).
+  /// @pre 1 ≤ N ≤ max_points = 2^32, and N·(Dim + 1) doubles fit in the address space and in this machine's memory
+  ///      (throws freqmc::invalid_argument).
+  /// @pre first_dimension + Dim ≤ 1024 (throws freqmc::invalid_argument).
+  /// @return points 0 … N − 1, weights 1/N.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     check(N);
     switch (randomization) {
