@@ -110,7 +110,7 @@ template <class G>
 inline constexpr bool is_pattern_generator_v = detail::is_pattern_generator<G>::value;
 
 #if defined(__cpp_concepts) && __cpp_concepts >= 201907L
-/// C++20: is_integrand_v<F>.
+/// C++20: `is_integrand_v<F>`.
 template <class F>
 concept Integrand = is_integrand_v<F>;
 /// C++20: an Integrand that knows its integral (has_integral_v).
@@ -119,10 +119,10 @@ concept IntegrandWithIntegral = Integrand<F> && has_integral_v<F>;
 /// C++20: an Integrand that knows its Fourier coefficients (has_fourier_coefficients_v).
 template <class F>
 concept IntegrandWithSpectrum = Integrand<F> && has_fourier_coefficients_v<F>;
-/// C++20: is_sampling_pattern_v<P>.
+/// C++20: `is_sampling_pattern_v<P>`.
 template <class P>
 concept SamplingPatternLike = is_sampling_pattern_v<P>;
-/// C++20: is_pattern_generator_v<G>.
+/// C++20: `is_pattern_generator_v<G>`.
 template <class G>
 concept PatternGenerator = is_pattern_generator_v<G>;
 #endif

@@ -60,6 +60,7 @@ inline constexpr bool is_pixel_sampler_v =
     detail::has_samples_per_pixel<S>::value && detail::has_sampler_dimensions<S>::value;
 
 #if defined(__cpp_concepts) && __cpp_concepts >= 201907L
+/// C++20: `is_pixel_sampler_v<S>`.
 template <class S>
 concept PixelSampler = is_pixel_sampler_v<S>;
 #endif

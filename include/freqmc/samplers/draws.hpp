@@ -29,29 +29,52 @@ namespace samplers {
 /// Two coordinates of a sample: dimensions 2·pair (x) and 2·pair + 1 (y).
 template <class T>
 struct Point2 {
+  /// Dimension 2·pair.
   T x;
+  /// Dimension 2·pair + 1.
   T y;
 };
 
 /// The draws of the file comment, from Derived's value() (and Derived's pair(), if it
 /// has its own).
+/// @tparam Derived the sampler (CRTP), with value(pixel, index, dimension).
 template <class Derived>
 class PixelDraws {
  public:
   /// value() as a float in [0, 1): nearest, but never 1.0f.
+  /// @param pixel the pixel.
+  /// @param index the sample index.
+  /// @param dimension the dimension.
+  /// @pre Derived::value()'s preconditions (FREQMC_ASSERT).
+  /// @return float(value()), or 1 − 2^-24 where that rounds to 1.
   float value_float(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     return detail::float_below_one(self().value(pixel, index, dimension));
   }
   /// ⌊value()·2^32⌋: 32 random bits.
+  /// @param pixel the pixel.
+  /// @param index the sample index.
+  /// @param dimension the dimension.
+  /// @pre Derived::value()'s preconditions (FREQMC_ASSERT).
+  /// @return ⌊value(pixel, index, dimension)·2^32⌋.
   std::uint32_t value_bits(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     return detail::digits_of_unit(self().value(pixel, index, dimension));
   }
   /// Dimensions 2·pair and 2·pair + 1; pair < 2^31 (FREQMC_ASSERT).
+  /// @param pixel the pixel.
+  /// @param index the sample index.
+  /// @param pair the dimension pair.
+  /// @pre pair < 2^31, and Derived::value()'s preconditions (FREQMC_ASSERT).
+  /// @return {value(pixel, index, 2·pair), value(pixel, index, 2·pair + 1)}, bit for bit.
   Point2<double> pair(Pixel pixel, std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(pair < (1u << 31));
     return {self().value(pixel, index, 2 * pair), self().value(pixel, index, 2 * pair + 1)};
   }
   /// pair() as floats in [0, 1), never 1.0f.
+  /// @param pixel the pixel.
+  /// @param index the sample index.
+  /// @param pair the dimension pair.
+  /// @pre as pair() (FREQMC_ASSERT).
+  /// @return both coordinates of Derived's pair() as value_float() rounds them.
   Point2<float> pair_float(Pixel pixel, std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
     const Point2<double> p = self().pair(pixel, index, pair);
     return {detail::float_below_one(p.x), detail::float_below_one(p.y)};

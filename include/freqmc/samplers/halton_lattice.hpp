@@ -26,10 +26,19 @@
 namespace freqmc {
 namespace samplers {
 
+/// The Halton sequence through value(pixel, index, dimension): coordinate d of point i
+/// is φ_{p_d}(i), base p_d the d-th prime (d < 1024), randomized by the pixel's seed.
 class HaltonSampler : public PixelDraws<HaltonSampler> {
  public:
+  /// How the sequence is randomized.
   using Randomization = HaltonRandomization;
 
+  /// @param seed the sampler's seed.
+  /// @param decorrelation how pixels differ.
+  /// @param randomization Owen's scrambling, random digit permutations, or none.
+  /// @pre decorrelation and randomization are enumerators (throws freqmc::invalid_argument).
+  /// @pre without randomization, decorrelation is Decorrelation::shared (throws
+  ///      freqmc::invalid_argument).
   explicit HaltonSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble,
                          Randomization randomization = Randomization::owen)
       : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation), randomization_(randomization) {
@@ -40,18 +49,29 @@ class HaltonSampler : public PixelDraws<HaltonSampler> {
   }
 
   /// Sample `index` of `pixel`, coordinate `dimension` < 1024 (FREQMC_ASSERT), in [0, 1).
+  /// @param pixel the pixel.
+  /// @param index the sample index (any).
+  /// @param dimension the dimension.
+  /// @pre dimension < 1024 (FREQMC_ASSERT).
+  /// @return φ_{p_d}(index), randomized (then shifted under Decorrelation::shift).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(dimension < detail::kHaltonDimensions);
     const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
     return detail::shift_value(detail::halton_value(index, dimension, randomization_, seeds.base), seeds.shift, dimension);
   }
 
+  /// @return 32.
   static constexpr int index_bits() noexcept { return 32; }
+  /// @return 2^32.
   static constexpr std::uint64_t samples_per_pixel() noexcept { return std::uint64_t{1} << 32; }
   /// One per prime 2 … 8161.
+  /// @return 1024.
   static constexpr std::uint64_t dimensions() noexcept { return detail::kHaltonDimensions; }
+  /// @return the seed.
   std::uint64_t seed() const noexcept { return seed_; }
+  /// @return how pixels differ.
   Decorrelation decorrelation() const noexcept { return decorrelation_; }
+  /// @return the randomization.
   Randomization randomization() const noexcept { return randomization_; }
 
  private:
@@ -61,28 +81,44 @@ class HaltonSampler : public PixelDraws<HaltonSampler> {
   Randomization randomization_;
 };
 
+/// The Cools–Kuo–Nuyens extensible lattice sequence through value(pixel, index,
+/// dimension): coordinate d of point i is frac(φ_2(i)·z_d + Δ_d), d < 3600, under a
+/// toroidal shift Δ.
 class LatticeSampler : public PixelDraws<LatticeSampler> {
  public:
   /// The shift is the lattice's randomization: `scramble` draws one per pixel,
   /// `shift` adds a per-pixel shift to the shared one (the same distribution), and
   /// `shared` shifts every pixel alike.
+  /// @param seed the sampler's seed.
+  /// @param decorrelation how pixels differ.
+  /// @pre decorrelation is one of the three enumerators (throws freqmc::invalid_argument).
   explicit LatticeSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble)
       : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
     detail::check_decorrelation(decorrelation);
   }
 
   /// Sample `index` of `pixel`, coordinate `dimension` < 3600 (FREQMC_ASSERT), in [0, 1).
+  /// @param pixel the pixel.
+  /// @param index the sample index (any).
+  /// @param dimension the dimension.
+  /// @pre dimension < 3600 (FREQMC_ASSERT).
+  /// @return frac(φ_2(index)·z_d + Δ_d) (then shifted under Decorrelation::shift).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(dimension < detail::kLatticeSequenceDimensions);
     const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
     return detail::shift_value(detail::lattice_sequence_value(index, dimension, seeds.base), seeds.shift, dimension);
   }
 
+  /// @return 32.
   static constexpr int index_bits() noexcept { return 32; }
+  /// @return 2^32.
   static constexpr std::uint64_t samples_per_pixel() noexcept { return std::uint64_t{1} << 32; }
   /// The generating vector's 3600 components.
+  /// @return 3600.
   static constexpr std::uint64_t dimensions() noexcept { return detail::kLatticeSequenceDimensions; }
+  /// @return the seed.
   std::uint64_t seed() const noexcept { return seed_; }
+  /// @return how pixels differ.
   Decorrelation decorrelation() const noexcept { return decorrelation_; }
 
  private:

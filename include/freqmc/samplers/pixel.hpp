@@ -79,6 +79,9 @@ struct has_net_blocks<Sampler, std::void_t<decltype(Sampler::aligned_blocks_are_
 
 }  // namespace detail
 
+/// Per-pixel samplers, what a renderer calls: value(pixel, index, dimension) ∈ [0, 1),
+/// noexcept, constant time, with a named decorrelation across pixels (Durand 2011 §3);
+/// and the bridge from a pixel's draws to a SamplingPattern (bridge.hpp).
 namespace samplers {
 
 /// Ahmed and Wonka's z-order over a base-2 sampler (SobolSampler, Pmj02Sampler) made
@@ -87,6 +90,7 @@ namespace samplers {
 /// curve. A sampler's indices have index_bits() bits; each tile of
 /// 2^(index_bits − log2 samples_per_pixel) pixels is one sequence with its own scramble
 /// (the tile's key is what the sampler hashes), so no two pixels share samples.
+/// @tparam Sampler a sampler with aligned_blocks_are_nets (SobolSampler, Pmj02Sampler).
 template <class Sampler>
 class ZOrder : public PixelDraws<ZOrder<Sampler>> {
   static_assert(::freqmc::detail::has_net_blocks<Sampler>::value,
@@ -94,6 +98,12 @@ class ZOrder : public PixelDraws<ZOrder<Sampler>> {
                 "(aligned_blocks_are_nets: SobolSampler, Pmj02Sampler)");
 
  public:
+  /// @param sampler the base-2 sampler whose sequences the tiles share out.
+  /// @param samples_per_pixel the samples of each pixel, a power of two.
+  /// @param seed the seed of the Morton curve's scramble.
+  /// @pre sampler.decorrelation() is Decorrelation::scramble (throws freqmc::invalid_argument).
+  /// @pre samples_per_pixel is a power of two ≥ 1, at most 2^sampler.index_bits() (throws
+  ///      freqmc::invalid_argument).
   ZOrder(Sampler sampler, std::uint32_t samples_per_pixel, std::uint64_t seed = 0)
       : sampler_(sampler), seed_(seed) {
     if (sampler.decorrelation() != Decorrelation::scramble)
@@ -109,6 +119,12 @@ class ZOrder : public PixelDraws<ZOrder<Sampler>> {
 
   /// Sample `index` < samples_per_pixel (FREQMC_ASSERT: a larger one would be a sample
   /// of the next pixel on the curve) of `pixel` (its x and y), coordinate `dimension`.
+  /// @param pixel the pixel, Pixel::at(x, y).
+  /// @param index the sample index.
+  /// @param dimension the dimension.
+  /// @pre index < samples_per_pixel() (FREQMC_ASSERT), and the sampler's value()
+  ///      preconditions on the dimension (FREQMC_ASSERT).
+  /// @return sample rank·samples_per_pixel() + index of the tile's sequence.
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(index < samples_per_pixel());
     std::uint64_t tile = 0;
@@ -117,11 +133,17 @@ class ZOrder : public PixelDraws<ZOrder<Sampler>> {
     return sampler_.value(Pixel::from_key(tile), high | index, dimension);
   }
 
+  /// @return the samples of each pixel.
   std::uint64_t samples_per_pixel() const noexcept { return std::uint64_t{1} << log2_samples_; }
+  /// @return log2 samples_per_pixel(): a pixel's indices are below 2^index_bits().
   int index_bits() const noexcept { return log2_samples_; }
+  /// @return the sampler's dimensions().
   std::uint64_t dimensions() const noexcept { return sampler_.dimensions(); }
+  /// @return the seed of the Morton curve's scramble.
   std::uint64_t seed() const noexcept { return seed_; }
+  /// @return the sampler's decorrelation (Decorrelation::scramble).
   Decorrelation decorrelation() const noexcept { return sampler_.decorrelation(); }
+  /// @return the base sampler.
   const Sampler& sampler() const noexcept { return sampler_; }
 
  private:

@@ -62,10 +62,20 @@ inline const Pmj02SharedTable& pmj02_shared_table(int log2_count) {
 
 namespace samplers {
 
+/// Progressive multi-jittered (0, 2) samples through value(pixel, index, dimension):
+/// one shared table of the first 2^m PMJ02 points (Christensen, Kensler & Kilpatrick
+/// 2018), its index shuffled and its coordinates Owen-scrambled per pixel and dimension
+/// pair (Burley 2020), so that every aligned block of 2^k samples of a pair is a
+/// (0, k, 2)-net.
 class Pmj02Sampler : public PixelDraws<Pmj02Sampler> {
  public:
   /// Up to 2^log2_samples samples per pixel (default 2^16; the table takes
   /// 16·2^log2_samples bytes, once per process).
+  /// @param seed the sampler's seed.
+  /// @param decorrelation how pixels differ.
+  /// @param log2_samples m: 2^m samples per pixel.
+  /// @pre decorrelation is one of the three enumerators, and 0 ≤ log2_samples ≤ 24
+  ///      (throws freqmc::invalid_argument).
   explicit Pmj02Sampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble,
                         int log2_samples = 16)
       : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
@@ -77,15 +87,30 @@ class Pmj02Sampler : public PixelDraws<Pmj02Sampler> {
 
   /// Sample `index` < samples_per_pixel() (FREQMC_ASSERT) of `pixel`, coordinate
   /// `dimension`, in [0, 1).
+  /// @param pixel the pixel.
+  /// @param index the sample index.
+  /// @param dimension the dimension (any).
+  /// @pre index < samples_per_pixel() (FREQMC_ASSERT).
+  /// @return the pair's scrambled coordinate of the shuffled table point (plus the shift).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     return detail::fraction_from_bits(fixed(pixel, index, dimension));
   }
   /// The top 32 digits of value(): the scrambled table digits (plus the shift).
+  /// @param pixel the pixel.
+  /// @param index the sample index.
+  /// @param dimension the dimension (any).
+  /// @pre index < samples_per_pixel() (FREQMC_ASSERT).
+  /// @return ⌊value()·2^32⌋.
   std::uint32_t value_bits(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     return fixed(pixel, index, dimension).digits;
   }
   /// Dimensions 2·pair and 2·pair + 1, the pair's keys and shuffled index computed once:
   /// the bits of the two value() calls. pair < 2^31 (FREQMC_ASSERT).
+  /// @param pixel the pixel.
+  /// @param index the sample index.
+  /// @param pair the dimension pair.
+  /// @pre index < samples_per_pixel() and pair < 2^31 (FREQMC_ASSERT).
+  /// @return {value(pixel, index, 2·pair), value(pixel, index, 2·pair + 1)}.
   Point2<double> pair(Pixel pixel, std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(index < samples_per_pixel());
     FREQMC_ASSERT(pair < (1u << 31));
@@ -97,14 +122,19 @@ class Pmj02Sampler : public PixelDraws<Pmj02Sampler> {
             detail::fraction_from_bits(coordinate(j, 1, detail::second_axis_key(key), seeds.shift, 2 * pair + 1))};
   }
 
+  /// @return 2^m.
   std::uint64_t samples_per_pixel() const noexcept { return std::uint64_t{1} << table_->log2_count; }
   /// Indices are below 2^index_bits() (what ZOrder divides between pixels).
+  /// @return m.
   int index_bits() const noexcept { return table_->log2_count; }
   /// Any dimension: pairs of the table, each with its own shuffle and scramble.
+  /// @return 2^32.
   static constexpr std::uint64_t dimensions() noexcept { return std::uint64_t{1} << 32; }
   /// Every aligned block of 2^m samples of a pair is a (0, m, 2)-net (what ZOrder needs).
   static constexpr bool aligned_blocks_are_nets = true;
+  /// @return the seed.
   std::uint64_t seed() const noexcept { return seed_; }
+  /// @return how pixels differ.
   Decorrelation decorrelation() const noexcept { return decorrelation_; }
 
  private:

@@ -29,12 +29,21 @@ using freqmc::SobolRandomization;
 /// a template parameter so that the renderer's path (owen_fast) carries no switch;
 /// SobolSampler is that one, and the others serve analyses (owen is the exact
 /// reference, 35× slower; digital_shift the cheap one; none the plain sequence).
+/// @tparam R the randomization.
 template <SobolRandomization R>
 class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>> {
  public:
+  /// The randomization, R.
   static constexpr SobolRandomization randomization = R;
+  /// The samples of one pixel (at()).
   class PixelSequence;
 
+  /// @param seed the sampler's seed.
+  /// @param decorrelation how pixels differ: shared without randomization, scramble by
+  ///        default otherwise.
+  /// @pre decorrelation is one of the three enumerators (throws freqmc::invalid_argument).
+  /// @pre without randomization, decorrelation is Decorrelation::shared (throws
+  ///      freqmc::invalid_argument).
   explicit BasicSobolSampler(std::uint64_t seed = 0, Decorrelation decorrelation = default_decorrelation())
       : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
     detail::check_decorrelation(decorrelation);
@@ -45,31 +54,53 @@ class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>> {
 
   /// The samples of one pixel: value(pixel, i, d) is at(pixel).value(i, d). A renderer
   /// that draws many samples of a pixel takes its sequence once.
+  /// @param pixel the pixel.
+  /// @return the pixel's sequence (its keys, hashed once).
   PixelSequence at(Pixel pixel) const noexcept;
 
   /// Sample `index` of `pixel`, coordinate `dimension`, in [0, 1); without
   /// randomization, dimension < 1024 (FREQMC_ASSERT; without assertions a larger one
   /// reads dimension mod 1024). Branch-free and in 32-bit arithmetic: a renderer's loop
   /// over dimensions vectorizes (8 lanes on AVX2).
+  /// @param pixel the pixel.
+  /// @param index the sample index (any).
+  /// @param dimension the dimension.
+  /// @pre without randomization, dimension < 1024 (FREQMC_ASSERT).
+  /// @return at(pixel).value(index, dimension).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     return at(pixel).value(index, dimension);
   }
   /// The top 32 digits of value(): the scrambled Sobol' digits (plus the shift).
+  /// @param pixel the pixel.
+  /// @param index the sample index (any).
+  /// @param dimension the dimension.
+  /// @pre without randomization, dimension < 1024 (FREQMC_ASSERT).
+  /// @return ⌊value()·2^32⌋.
   std::uint32_t value_bits(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     return at(pixel).fixed(index, dimension).digits;
   }
   /// Dimensions 2·pair and 2·pair + 1, the pair's keys and shuffle computed once; the
   /// same bits as two value() calls. pair < 2^31 (FREQMC_ASSERT).
+  /// @param pixel the pixel.
+  /// @param index the sample index (any).
+  /// @param pair the dimension pair.
+  /// @pre pair < 2^31, and without randomization 2·pair + 1 < 1024 (FREQMC_ASSERT).
+  /// @return {value(pixel, index, 2·pair), value(pixel, index, 2·pair + 1)}.
   Point2<double> pair(Pixel pixel, std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
     return at(pixel).pair(index, pair);
   }
 
+  /// @return the seed.
   std::uint64_t seed() const noexcept { return seed_; }
+  /// @return how pixels differ.
   Decorrelation decorrelation() const noexcept { return decorrelation_; }
   /// Indices are below 2^index_bits() (what ZOrder divides between pixels).
+  /// @return 32.
   static constexpr int index_bits() noexcept { return 32; }
+  /// @return 2^32.
   static constexpr std::uint64_t samples_per_pixel() noexcept { return std::uint64_t{1} << 32; }
   /// 1024 dimensions without randomization (the direction numbers), any with.
+  /// @return 1024 or 2^32.
   static constexpr std::uint64_t dimensions() noexcept {
     return R == SobolRandomization::none ? std::uint64_t{detail::kSobolDimensions} : std::uint64_t{1} << 32;
   }
@@ -85,14 +116,25 @@ class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>> {
   Decorrelation decorrelation_;
 };
 
+/// The samples of one pixel of a BasicSobolSampler: its keys, hashed once.
 template <SobolRandomization R>
 class BasicSobolSampler<R>::PixelSequence {
  public:
+  /// Sample `index`, coordinate `dimension`, in [0, 1).
+  /// @param index the sample index (any).
+  /// @param dimension the dimension.
+  /// @pre without randomization, dimension < 1024 (FREQMC_ASSERT).
+  /// @return fixed(index, dimension) as a double, exactly.
   double value(std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     return detail::fraction_from_bits(fixed(index, dimension));
   }
 
   /// Sample `index`, coordinate `dimension`, as a 53-bit fraction.
+  /// @param index the sample index (any).
+  /// @param dimension the dimension.
+  /// @pre without randomization, dimension < 1024 (FREQMC_ASSERT).
+  /// @return the fraction (digits·2^21 + low)·2^-53: the scrambled Sobol' digits (plus
+  ///         the shift) and the 21 below them.
   detail::Fixed53 fixed(std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     if constexpr (R == SobolRandomization::none) {
       FREQMC_ASSERT(dimension < static_cast<std::uint32_t>(detail::kSobolDimensions));
@@ -120,6 +162,10 @@ class BasicSobolSampler<R>::PixelSequence {
 
   /// Dimensions 2·pair and 2·pair + 1: the bits of value(index, 2·pair) and
   /// value(index, 2·pair + 1), the pair's seed and the shuffled index computed once.
+  /// @param index the sample index (any).
+  /// @param pair the dimension pair.
+  /// @pre pair < 2^31, and without randomization 2·pair + 1 < 1024 (FREQMC_ASSERT).
+  /// @return {value(index, 2·pair), value(index, 2·pair + 1)}.
   Point2<double> pair(std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(pair < (1u << 31));
     if constexpr (R == SobolRandomization::none) {

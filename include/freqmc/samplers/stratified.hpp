@@ -27,11 +27,20 @@ namespace samplers {
 /// Independent uniform values: plain Monte Carlo through the query API.
 class IndependentSampler : public PixelDraws<IndependentSampler> {
  public:
+  /// @param seed the sampler's seed.
+  /// @param decorrelation how pixels differ.
+  /// @pre decorrelation is one of the three enumerators (throws freqmc::invalid_argument).
   explicit IndependentSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble)
       : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
     detail::check_decorrelation(decorrelation);
   }
 
+  /// Sample `index` of `pixel`, coordinate `dimension`: no precondition.
+  /// @param pixel the pixel.
+  /// @param index the sample index (any).
+  /// @param dimension the dimension (any).
+  /// @return value `index` of the pixel's stream of `dimension`, uniform on [0, 1) (then
+  ///         shifted under Decorrelation::shift).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const noexcept {
     const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
     const double u = detail::uniform_from_bits(detail::stream_bits(seeds.base, 0, dimension, StreamDomain::pattern, index));
@@ -39,10 +48,15 @@ class IndependentSampler : public PixelDraws<IndependentSampler> {
   }
 
   /// Any index and dimension (2^32 of each).
+  /// @return 32.
   static constexpr int index_bits() noexcept { return 32; }
+  /// @return 2^32.
   static constexpr std::uint64_t samples_per_pixel() noexcept { return std::uint64_t{1} << 32; }
+  /// @return 2^32.
   static constexpr std::uint64_t dimensions() noexcept { return std::uint64_t{1} << 32; }
+  /// @return the seed.
   std::uint64_t seed() const noexcept { return seed_; }
+  /// @return how pixels differ.
   Decorrelation decorrelation() const noexcept { return decorrelation_; }
 
  private:
@@ -54,6 +68,11 @@ class IndependentSampler : public PixelDraws<IndependentSampler> {
 /// Jittered samples: n × n strata per dimension pair, samples_per_pixel = n².
 class StratifiedSampler : public PixelDraws<StratifiedSampler> {
  public:
+  /// @param strata_per_axis n: n × n strata per dimension pair.
+  /// @param seed the sampler's seed.
+  /// @param decorrelation how pixels differ.
+  /// @pre decorrelation is one of the three enumerators, and 1 ≤ n ≤ 65 535 (throws
+  ///      freqmc::invalid_argument).
   StratifiedSampler(std::uint32_t strata_per_axis, std::uint64_t seed = 0,
                     Decorrelation decorrelation = Decorrelation::scramble)
       : n_(strata_per_axis), seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
@@ -64,6 +83,12 @@ class StratifiedSampler : public PixelDraws<StratifiedSampler> {
   /// Sample `index` < samples_per_pixel() (FREQMC_ASSERT) of `pixel`, coordinate
   /// `dimension`. Pair p's strata are permuted with the pair's key
   /// (sequences/seeding.hpp), the offsets drawn from the pixel's stream of `dimension`.
+  /// @param pixel the pixel.
+  /// @param index the sample index.
+  /// @param dimension the dimension (any).
+  /// @pre index < samples_per_pixel() = n² (FREQMC_ASSERT).
+  /// @return a uniform point of the stratum π_p(index)'s interval on this axis, p = ⌊dimension/2⌋
+  ///         (then shifted under Decorrelation::shift).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(index < samples_per_pixel());
     const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
@@ -75,17 +100,23 @@ class StratifiedSampler : public PixelDraws<StratifiedSampler> {
     return detail::shift_value(x, seeds.shift, dimension);
   }
 
+  /// @return n.
   std::uint32_t strata_per_axis() const noexcept { return n_; }
+  /// @return n².
   std::uint64_t samples_per_pixel() const noexcept { return std::uint64_t{n_} * n_; }
   /// Indices are below n² ≤ 2^index_bits() (the least such power).
+  /// @return ⌈log2 n²⌉.
   int index_bits() const noexcept {
     int bits = 0;
     while ((std::uint64_t{1} << bits) < samples_per_pixel()) ++bits;
     return bits;
   }
   /// Any dimension: pairs, each with its own permutation of the strata.
+  /// @return 2^32.
   static constexpr std::uint64_t dimensions() noexcept { return std::uint64_t{1} << 32; }
+  /// @return the seed.
   std::uint64_t seed() const noexcept { return seed_; }
+  /// @return how pixels differ.
   Decorrelation decorrelation() const noexcept { return decorrelation_; }
 
  private:
