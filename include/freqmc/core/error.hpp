@@ -12,6 +12,12 @@
 
 #include "freqmc/sequences/config.hpp"
 
+/// Frequency analysis of Monte-Carlo and other numerical integration schemes (F. Durand,
+/// "A Frequency Analysis of Monte-Carlo and other Numerical Integration Schemes",
+/// MIT-CSAIL-TR-2011-052): the error of a sampling pattern S(x) = Σ_i w_i δ(x − x_i) on
+/// an integrand f is the aliasing at DC of their spectra, I_N − I = (Ŝ(0) − 1)·f̂(0) +
+/// Σ_{k≠0} f̂(k)·conj(Ŝ(k)), with f̂(k) = ∫ f(x) e^{−2πi k·x} dx and
+/// Ŝ(k) = Σ_i w_i e^{−2πi k·x_i} on the unit torus [0,1)^Dim.
 namespace freqmc {
 
 /// Thrown for bad input: the message names the parameter and the value.

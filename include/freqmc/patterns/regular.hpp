@@ -13,6 +13,8 @@
 #include "freqmc/patterns/detail.hpp"
 
 namespace freqmc {
+/// Pattern generators: (N, realization) → SamplingPattern, deterministic, grids, random,
+/// stratified, low-discrepancy, lattice, blue-noise, quadrature and importance patterns.
 namespace patterns {
 
 /// n^Dim points on the regular grid, coordinates (i + offset)/n, offset ∈ [0, 1),

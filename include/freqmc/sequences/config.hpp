@@ -6,6 +6,8 @@
 // calls: no Eigen, no exceptions, no allocation in a query, noexcept throughout, usable
 // under -fno-exceptions. Its functions carry FREQMC_HOST_DEVICE, empty by default; a
 // CUDA or HIP build defines it (to __host__ __device__) before including any header.
+/// @file
+/// The configuration macros: FREQMC_HOST_DEVICE, FREQMC_ASSERT, FREQMC_NOEXCEPT.
 #pragma once
 
 #include <cassert>
