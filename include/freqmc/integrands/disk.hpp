@@ -18,13 +18,19 @@
 namespace freqmc {
 namespace integrands {
 
+/// The indicator of a disk on the 2-D torus: I = πr², f̂(k) = r J_1(2πr|k|)/|k| · e^{−2πi k·c};
+/// no tail bound (Σ_k |f̂(k)| diverges).
 class Disk {
  public:
+  /// The dimension, 2.
   static constexpr int dimension = 2;
 
   /// Center c ∈ [0,1)², radius r ∈ (0, 1/2) (so that the disk does not overlap itself).
   /// A radius so small that r² or πr² underflows gives the zero function consistently
   /// (f, I and f̂ within 2^-1074 of the exact values).
+  /// @param center the center c.
+  /// @param radius the radius r.
+  /// @pre c ∈ [0,1)² and 0 < r < 1/2 (throws freqmc::invalid_argument).
   Disk(const Point<2>& center, double radius) : center_(center), radius_(radius) {
     for (int j = 0; j < 2; ++j)
       if (!(center[j] >= 0.0 && center[j] < 1.0))
@@ -33,13 +39,20 @@ class Disk {
   }
 
   /// f(x), periodic: any finite x (offsets from the center are taken on the torus).
+  /// @param x the point.
+  /// @return 1 where the toroidal distance to c is below r, else 0.
   double operator()(const Point<2>& x) const noexcept {
     const double dx = detail::torus_offset(x[0], center_[0]), dy = detail::torus_offset(x[1], center_[1]);
     return dx * dx + dy * dy < radius_ * radius_ ? 1.0 : 0.0;
   }
+  /// @return I = πr².
   double integral() const noexcept { return detail::pi * radius_ * radius_; }
+  /// @return ∫ f² = I.
   double squared_norm() const noexcept { return integral(); }  // an indicator
   /// f̂(k) for ‖k‖∞ ≤ 2^48, within about 10^-16 absolutely.
+  /// @param k the frequency.
+  /// @pre ‖k‖∞ ≤ 2^48 (throws freqmc::invalid_argument).
+  /// @return r J_1(2πr|k|)/|k| · e^{−2πi k·c}; I at k = 0.
   std::complex<double> coefficient(const Frequency<2>& k) const {
     if (k[0] == 0 && k[1] == 0) return integral();
     detail::check_coefficient_frequency<2>(k, "disk");
@@ -47,7 +60,9 @@ class Disk {
     return radius_ * detail::bessel_j1(2.0 * detail::pi * radius_ * norm) / norm *
            detail::fourier_phasor<2>(k, center_);
   }
+  /// @return c.
   const Point<2>& center() const noexcept { return center_; }
+  /// @return r.
   double radius() const noexcept { return radius_; }
 
  private:

@@ -84,10 +84,16 @@ struct CholeskyFactor {
 
 namespace integrands {
 
+/// The periodized Gaussian f(x) = Σ_{n ∈ Z^Dim} exp(−½ (x − c − n)ᵀ Σ⁻¹ (x − c − n)):
+/// I = (2π)^{Dim/2} √det Σ, f̂(k) = I · exp(−2π² kᵀΣk) · e^{−2πi k·c}, with a rigorous
+/// closed-form tail bound.
+/// @tparam Dim the dimension.
 template <int Dim>
 class Gaussian {
  public:
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// A covariance Σ.
   using Matrix = Eigen::Matrix<double, Dim, Dim>;
   /// The most terms one evaluation f(x) may sum (images or Fourier modes, whichever
   /// are fewer): covariances whose evaluation needs more are refused. An isotropic
@@ -101,6 +107,13 @@ class Gaussian {
   /// of two 2^e near its largest entry for its eigenvalues, Cholesky factor and inverse
   /// (exact: the results are those of Σ, without intermediate underflow or overflow),
   /// and √det Σ = Π_j L_jj is multiplied with separate exponents.
+  /// @param center the center c.
+  /// @param covariance Σ.
+  /// @pre c ∈ [0,1)^Dim; Σ finite, symmetric within 1e-15 of its largest entry, not zero
+  ///      and positive definite (throws freqmc::invalid_argument).
+  /// @pre an evaluation needs at most max_evaluation_terms terms, Σ⁻¹ is finite, I is a
+  ///      normal double, and (Σ not diagonal) the tail's decay 2π² λ_min is positive
+  ///      (throws freqmc::invalid_argument).
   Gaussian(const Point<Dim>& center, const Matrix& covariance) : center_(center), covariance_(covariance) {
     for (int j = 0; j < Dim; ++j)
       if (!(center[j] >= 0.0 && center[j] < 1.0))
@@ -167,6 +180,11 @@ class Gaussian {
   }
 
   /// The isotropic Gaussian of standard deviation sigma on every axis.
+  /// @param center the center c.
+  /// @param sigma σ.
+  /// @pre σ positive and finite, σ² finite and normal (throws freqmc::invalid_argument).
+  /// @pre the constructor's preconditions for Σ = σ² I (throws freqmc::invalid_argument).
+  /// @return Gaussian(center, σ² I).
   static Gaussian isotropic(const Point<Dim>& center, double sigma) {
     if (!(sigma > 0.0 && std::isfinite(sigma))) detail::fail("Gaussian sigma ", sigma, " must be positive and finite");
     if (!std::isfinite(sigma * sigma)) detail::fail("Gaussian sigma ", sigma, ": its variance σ² overflows a double");
@@ -177,14 +195,20 @@ class Gaussian {
 
   /// f(x), periodic: any finite x, reduced to [0, 1)^Dim first (x itself there);
   /// within 10^-17 of the peak 1.
+  /// @param x the point.
+  /// @return f(x), by images or by the Fourier series, whichever needs fewer terms.
   double operator()(const Point<Dim>& x) const {
     const Point<Dim> y = detail::wrap_point<Dim>(x);
     return by_images_ ? by_images(y) : by_series(y);
   }
 
+  /// @return I = (2π)^{Dim/2} √det Σ.
   double integral() const noexcept { return integral_; }
 
   /// f̂(k) for ‖k‖∞ ≤ 2^48.
+  /// @param k the frequency.
+  /// @pre ‖k‖∞ ≤ 2^48 (throws freqmc::invalid_argument).
+  /// @return I · exp(−2π² kᵀΣk) · e^{−2πi k·c}.
   std::complex<double> coefficient(const Frequency<Dim>& k) const {
     detail::check_coefficient_frequency<Dim>(k, "Gaussian");
     return integral_ * std::exp(-2.0 * detail::pi * detail::pi * quadratic(k)) * detail::fourier_phasor<Dim>(k, center_);
@@ -194,6 +218,11 @@ class Gaussian {
   /// is summed to |n| ≤ min(K, 2^16) and, beyond, bounded by the same integral as the
   /// outer tail; the factors are scaled by I^{1/Dim} so that their products stay
   /// within the double range whatever σ.
+  /// @param K the band.
+  /// @pre K ≥ 0 (throws freqmc::invalid_argument).
+  /// @return an upper bound on Σ_{‖k‖∞>K} |f̂(k)|, from kᵀΣk ≥ Σ_j a_j k_j² (a_j = Σ_jj for a
+  ///         diagonal Σ, else λ_min) and Σ_{n>K} e^{−b n²} ≤ e^{−b(K+1)²} +
+  ///         √π erfc(√b (K+1))/(2√b), b = 2π² a_j.
   double tail_bound(std::int64_t K) const {
     detail::check_tail_band(K, "Gaussian");
     constexpr std::int64_t kSummed = std::int64_t{1} << 16;
@@ -225,7 +254,9 @@ class Gaussian {
     return detail::rounded_up(detail::box_complement_bound<Dim>(inner, outer), operations + 2.0 * Dim + 10.0);
   }
 
+  /// @return c.
   const Point<Dim>& center() const noexcept { return center_; }
+  /// @return Σ.
   const Matrix& covariance() const noexcept { return covariance_; }
 
  private:

@@ -35,11 +35,17 @@
 namespace freqmc {
 namespace integrands {
 
+/// A callable with its spectrum f̂(k), ‖k‖∞ ≤ K, by FFT of its samples on a regular grid:
+/// f̂_M(k) = M^{−Dim} Σ_m f(m/M) e^{−2πi k·m/M} = Σ_{l ∈ Z^Dim} f̂(k + lM), with an
+/// estimate of the aliasing (M and 2M + 1 compared).
+/// @tparam Dim the dimension, 1 to 3.
+/// @tparam F the callable, double(const Point<Dim>&) or convertible to double.
 template <int Dim, class F>
 class Sampled {
   static_assert(Dim >= 1 && Dim <= 3, "freqmc: sampled integrands are 1-, 2- or 3-dimensional");
 
  public:
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
 
   /// The largest M: the finer grid's 2M + 1 points per axis are an FFTW size, an int.
@@ -49,6 +55,15 @@ class Sampled {
   /// picks 4(K + 1). Refuses M ≤ 2K, M beyond max_samples_per_axis, sample counts
   /// beyond this machine's memory, an empty callable, and an f that is not finite at
   /// a sample (named) or whose transform overflows.
+  /// @param f the function.
+  /// @param K the band.
+  /// @param M the coarser grid's samples per axis (0: 4(K + 1)).
+  /// @pre f is not an empty std::function or a null pointer; 0 ≤ K < max_samples_per_axis/2;
+  ///      M ≥ 0 (0: M = 4(K + 1)), M > 2K and M ≤ max_samples_per_axis (throws
+  ///      freqmc::invalid_argument).
+  /// @pre M^Dim and (2M + 1)^Dim samples, with as many complex outputs, fit in the address
+  ///      space and in this machine's memory (throws freqmc::invalid_argument).
+  /// @pre f finite at every sample, and the transforms finite (throws freqmc::invalid_argument).
   Sampled(F f, std::int64_t K, std::int64_t M = 0) : f_(std::move(f)), K_(K) {
     if (detail::is_null_callable(f_)) detail::fail("sampled integrand: the function is empty (null)");
     if (K < 0) detail::fail("sampled integrand band K = ", K, " must be ≥ 0");
@@ -78,6 +93,9 @@ class Sampled {
   }
 
   /// f(x); throws when f(x) is not finite.
+  /// @param x the point.
+  /// @pre f(x) is finite (throws freqmc::invalid_argument).
+  /// @return f(x).
   double operator()(const Point<Dim>& x) const {
     const double v = static_cast<double>(f_(x));
     if (!std::isfinite(v)) detail::fail("sampled integrand: f(x) = ", v, " at x = ", detail::text<Dim>(x), " is not finite");
@@ -85,6 +103,9 @@ class Sampled {
   }
 
   /// f̂(k) from the (2M + 1)^Dim samples, for ‖k‖∞ ≤ K.
+  /// @param k the frequency.
+  /// @pre ‖k‖∞ ≤ K (throws freqmc::invalid_argument).
+  /// @return f̂_{2M+1}(k).
   std::complex<double> coefficient(const Frequency<Dim>& k) const {
     if (detail::max_magnitude<Dim>(k) > static_cast<std::uint64_t>(K_))
       detail::fail("sampled integrand: frequency k = ", detail::text<Dim>(k), " has ‖k‖∞ = ",
@@ -92,11 +113,15 @@ class Sampled {
     return lookup(fine_, fine_size(), k);
   }
   /// f̂(0) by the trapezoid rule on (2M + 1)^Dim points.
+  /// @return f̂_{2M+1}(0), real part.
   double integral() const { return coefficient(Frequency<Dim>{}).real(); }
 
   /// max_{‖k‖∞≤K} |f̂_M(k) − f̂_{2M+1}(k)|: the estimated aliasing of the sampling.
+  /// @return the estimate.
   double aliasing_estimate() const noexcept { return aliasing_; }
+  /// @return K.
   std::int64_t band() const noexcept { return K_; }
+  /// @return the finer grid's samples per axis, 2M + 1.
   std::int64_t samples_per_axis() const noexcept { return fine_size(); }
 
  private:
@@ -152,6 +177,11 @@ class Sampled {
 };
 
 /// f (any callable of a Point<Dim>) with its spectrum for ‖k‖∞ ≤ K sampled by FFT.
+/// @param f the function.
+/// @param K the band.
+/// @param M the coarser grid's samples per axis (0: 4(K + 1)).
+/// @pre as Sampled's constructor (throws freqmc::invalid_argument).
+/// @return Sampled<Dim, F>(f, K, M).
 template <int Dim, class F>
 Sampled<Dim, F> sampled(F f, std::int64_t K, std::int64_t M = 0) {
   return Sampled<Dim, F>(std::move(f), K, M);

@@ -22,16 +22,23 @@
 namespace freqmc {
 namespace integrands {
 
+/// The product f(x) = Π_j f_j(x_j) of 1-D integrands: I = Π_j I_j, f̂(k) = Π_j f̂_j(k_j);
+/// each capability exists when every factor has it.
+/// @tparam Factors the 1-D integrands f_0 … f_{Dim−1}.
 template <class... Factors>
 class Separable {
   static_assert(sizeof...(Factors) >= 1, "freqmc: a separable integrand needs at least one factor");
   static_assert(((Factors::dimension == 1) && ...), "freqmc: the factors of a separable integrand are 1-D integrands");
 
  public:
+  /// The dimension, the number of factors.
   static constexpr int dimension = static_cast<int>(sizeof...(Factors));
 
   /// Refuses factors whose product integral or ∫f² overflows a double (the values and
   /// coefficients are then products beyond the double range too).
+  /// @param factors f_0 … f_{Dim−1}.
+  /// @pre Π_j I_j finite when every factor has an integral, and Π_j ∫f_j² finite when
+  ///      every factor has a squared norm (throws freqmc::invalid_argument).
   explicit Separable(Factors... factors) : factors_(std::move(factors)...) {
     if constexpr ((has_integral_v<Factors> && ...)) {
       const double I = integral();
@@ -43,15 +50,23 @@ class Separable {
     }
   }
 
+  /// @param x the point.
+  /// @return Π_j f_j(x_j).
   double operator()(const Point<dimension>& x) const {
     return apply([&](const auto& f, int j) { return f(Point<1>(x[j])); }, 1.0);
   }
 
+  /// When every factor has an integral.
+  /// @return I = Π_j I_j.
   template <bool B = (has_integral_v<Factors> && ...), std::enable_if_t<B, int> = 0>
   double integral() const {
     return apply([](const auto& f, int) { return static_cast<double>(f.integral()); }, 1.0);
   }
 
+  /// When every factor has Fourier coefficients.
+  /// @param k the frequency.
+  /// @pre each factor's preconditions on k_j (they throw).
+  /// @return f̂(k) = Π_j f̂_j(k_j).
   template <bool B = (has_fourier_coefficients_v<Factors> && ...), std::enable_if_t<B, int> = 0>
   std::complex<double> coefficient(const Frequency<dimension>& k) const {
     return apply([&](const auto& f, int j) { return std::complex<double>(f.coefficient(Frequency<1>{k[j]})); },
@@ -62,6 +77,10 @@ class Separable {
   /// is not a non-negative number). The inner sums B_j run over |n| ≤ min(K, 2^16) and,
   /// beyond, are bounded by the factor's tail there (an upper bound of B_j keeps the
   /// expansion an upper bound: it increases with each B_j).
+  /// @param K the band.
+  /// @pre K ≥ 0, and every factor's tail bound a number ≥ 0 (throws freqmc::invalid_argument).
+  /// @return Π_j (B_j + T_j) − Π_j B_j rounded up, B_j = Σ_{|n|≤K} |f̂_j(n)|, T_j ≥ factor
+  ///         j's tail; +∞ where that is NaN.
   template <bool B = (has_tail_bound_v<Factors> && ...) && (has_fourier_coefficients_v<Factors> && ...),
             std::enable_if_t<B, int> = 0>
   double tail_bound(std::int64_t K) const {
@@ -83,11 +102,14 @@ class Separable {
     return std::isnan(bound) ? HUGE_VAL : bound;  // 0·∞ from a zero factor beside an infinite tail
   }
 
+  /// When every factor has a squared norm.
+  /// @return ∫ f² = Π_j ∫ f_j².
   template <bool B = (has_squared_norm_v<Factors> && ...), std::enable_if_t<B, int> = 0>
   double squared_norm() const {
     return apply([](const auto& f, int) { return static_cast<double>(f.squared_norm()); }, 1.0);
   }
 
+  /// @return the factors.
   const std::tuple<Factors...>& factors() const noexcept { return factors_; }
 
  private:
@@ -116,6 +138,10 @@ class Separable {
   std::tuple<Factors...> factors_;
 };
 
+/// The product of 1-D integrands.
+/// @param factors f_0 … f_{Dim−1}.
+/// @pre as Separable's constructor (throws freqmc::invalid_argument).
+/// @return Separable<Factors...>(factors...).
 template <class... Factors>
 Separable<Factors...> separable(Factors... factors) {
   return Separable<Factors...>(std::move(factors)...);

@@ -24,19 +24,30 @@
 namespace freqmc {
 namespace integrands {
 
+/// A real trigonometric polynomial f(x) = Σ_k f̂(k) e^{2πi k·x} over finitely many k,
+/// f̂(−k) = conj f̂(k): exact spectrum, exact tail.
+/// @tparam Dim the dimension.
 template <int Dim>
 class TrigonometricPolynomial {
  public:
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
 
   /// One frequency k ≠ 0 with its coefficient f̂(k); f̂(−k) = conj f̂(k) is implied.
   struct Term {
+    /// The frequency k.
     Frequency<Dim> k;
+    /// f̂(k).
     std::complex<double> coefficient;
   };
 
   /// f(x) = mean + Σ_terms 2 Re(f̂(k) e^{2πi k·x}). A frequency given twice (as k or
   /// −k) has its coefficients added.
+  /// @param mean f̂(0) = I.
+  /// @param terms the frequencies k ≠ 0 with their f̂(k).
+  /// @pre mean finite; every term's k ≠ 0 with ‖k‖∞ < 2^48 and a finite coefficient
+  ///      (throws freqmc::invalid_argument).
+  /// @pre Σ_k |f̂(k)| and Σ_k |f̂(k)|² finite after merging (throws freqmc::invalid_argument).
   TrigonometricPolynomial(double mean, const std::vector<Term>& terms) : mean_(mean) {
     if (!std::isfinite(mean)) detail::fail("trigonometric polynomial mean ", mean, " is not finite");
     terms_.reserve(terms.size());
@@ -79,6 +90,8 @@ class TrigonometricPolynomial {
 
   /// f(x), periodic: any finite x, reduced to [0, 1)^Dim first (x itself there), so
   /// that the phases k·x stay exact.
+  /// @param x the point.
+  /// @return mean + Σ_terms 2 Re(f̂(k) e^{2πi k·x}), by a compensated sum.
   double operator()(const Point<Dim>& x) const {
     const Point<Dim> y = detail::wrap_point<Dim>(x);
     CompensatedSum sum(mean_);
@@ -89,9 +102,12 @@ class TrigonometricPolynomial {
     return sum.value();
   }
 
+  /// @return I = mean.
   double integral() const noexcept { return mean_; }
 
   /// f̂(k), exact for every k (0 off the terms, INT64_MIN included).
+  /// @param k any frequency.
+  /// @return f̂(k): the term's coefficient, its conjugate at −k, the mean at 0, else 0.
   std::complex<double> coefficient(const Frequency<Dim>& k) const {
     const std::uint64_t norm = detail::max_magnitude<Dim>(k);
     if (norm == 0) return mean_;
@@ -106,6 +122,9 @@ class TrigonometricPolynomial {
 
   /// Σ_{‖k‖∞>K} |f̂(k)| for K ≥ 0, rounded up (moduli within 2u, a compensated sum);
   /// exactly 0 once K ≥ band().
+  /// @param K the band.
+  /// @pre K ≥ 0 (throws freqmc::invalid_argument).
+  /// @return an upper bound on Σ_{‖k‖∞>K} |f̂(k)| = 2 Σ_{terms, ‖k‖∞>K} |f̂(k)|.
   double tail_bound(std::int64_t K) const {
     detail::check_tail_band(K, "trigonometric polynomial");
     const auto it = std::upper_bound(by_norm_.begin(), by_norm_.end(), std::pair<std::int64_t, double>(K, HUGE_VAL));
@@ -114,6 +133,7 @@ class TrigonometricPolynomial {
   }
 
   /// ∫ f² = mean² + 2 Σ_terms |f̂(k)|².
+  /// @return ∫ f² (Parseval), by a compensated sum.
   double squared_norm() const noexcept {
     CompensatedSum s(mean_ * mean_);
     for (const Term& t : terms_) s.add(2.0 * std::norm(t.coefficient));
@@ -121,14 +141,25 @@ class TrigonometricPolynomial {
   }
 
   /// The largest ‖k‖∞ among the terms (0 for a constant).
+  /// @return max ‖k‖∞.
   std::int64_t band() const noexcept { return by_norm_.empty() ? 0 : by_norm_.back().first; }
   /// Σ_k |f̂(k)|, which bounds |f| everywhere.
+  /// @return |mean| + 2 Σ_terms |f̂(k)|.
   double l1_norm() const noexcept { return std::abs(mean_) + suffix_[0]; }
+  /// @return the merged terms, one of each pair ±k (first non-zero component positive),
+  ///         in increasing order of k.
   const std::vector<Term>& terms() const noexcept { return terms_; }
 
   /// Every k ≠ 0 with ‖k‖∞ ≤ band gets a coefficient with uniform random modulus
   /// and phase (stream (seed, 0, 0) of the integrand domain), scaled so that Σ_{k≠0} |f̂(k)| = 1 (hence
   /// |f − mean| ≤ 1).
+  /// @param band the band: every k ≠ 0 with ‖k‖∞ ≤ band.
+  /// @param seed names the stream.
+  /// @param mean f̂(0).
+  /// @pre 1 ≤ band < 2^48, and ((2 band + 1)^Dim − 1)/2 terms fit in this machine's memory
+  ///      (throws freqmc::invalid_argument).
+  /// @pre mean finite (throws freqmc::invalid_argument).
+  /// @return the polynomial.
   static TrigonometricPolynomial random(std::int64_t band, std::uint64_t seed, double mean = 0.0) {
     if (band < 1) detail::fail("a random trigonometric polynomial needs band ≥ 1; band = ", band);
     check_enumeration(band, "a random trigonometric polynomial's band");
@@ -147,6 +178,9 @@ class TrigonometricPolynomial {
 
   /// Calls visit(k) for every k with ‖k‖∞ ≤ band in the half space whose first
   /// non-zero component is positive (one of each pair ±k); 0 ≤ band < 2^48.
+  /// @param band the band.
+  /// @param visit called with each such k, axis 0 fastest.
+  /// @pre 0 ≤ band < 2^48 (throws freqmc::invalid_argument).
   template <class Visit>
   static void for_each_half_space_frequency(std::int64_t band, Visit&& visit) {
     if (band < 0 || band >= FrequencyGrid<Dim>::max_bound)
@@ -165,6 +199,10 @@ class TrigonometricPolynomial {
   /// Refuses, before enumerating anything, a band whose ((2 band + 1)^Dim − 1)/2 terms
   /// (held about three times while the polynomial is built) exceed this machine's
   /// memory. `what` names the parameter.
+  /// @param band the band.
+  /// @param what the parameter's name in the message.
+  /// @pre band < 2^48, and the terms' bytes below 2^63 and this machine's memory (throws
+  ///      freqmc::invalid_argument).
   static void check_enumeration(std::int64_t band, const char* what) {
     if (band >= FrequencyGrid<Dim>::max_bound) detail::fail(what, " = ", band, " must be below 2^48");
     const double terms = 0.5 * std::pow(2.0 * static_cast<double>(band) + 1.0, Dim);  // within rounding
@@ -202,6 +240,18 @@ class TrigonometricPolynomial {
 /// Its ℓ1 norm Σ|f̂(k)| grows without bound with the cutoff when α ≤ Dim (like
 /// cutoff^{Dim−α}, or log cutoff at α = Dim) and converges when α > Dim: only then
 /// does the unlimited signal have a finite truncation bound.
+/// @param alpha the exponent α.
+/// @param cutoff the largest |k|₂.
+/// @param seed names the stream of the phases.
+/// @param amplitude the amplitude.
+/// @param mean f̂(0).
+/// @pre α finite and ≥ 0, cutoff ≥ 1, amplitude finite (throws freqmc::invalid_argument).
+/// @pre cutoff < 2^48, and the ((2 cutoff + 1)^Dim − 1)/2 frequencies enumerated fit in
+///      this machine's memory (throws freqmc::invalid_argument).
+/// @pre mean finite, and the norms finite as for TrigonometricPolynomial (throws
+///      freqmc::invalid_argument).
+/// @return the polynomial of f̂(k) = amplitude·|k|₂^{−α} e^{2πi φ_k}, φ_k uniform
+///         (Durand 2011 §2.6).
 template <int Dim>
 TrigonometricPolynomial<Dim> power_law(double alpha, std::int64_t cutoff, std::uint64_t seed,
                                        double amplitude = 1.0, double mean = 0.0) {
