@@ -382,6 +382,13 @@ std::complex<double> spectrum_at(const double* omega, const AxisArrays<Dim>& pat
 }  // namespace detail
 
 /// The exact spectrum Ŝ(k) = Σ_i w_i e^{−2πi k·x_i} of `pattern` on every k of `grid`.
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @param pattern the pattern.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @pre the spectrum and the evaluator's accumulators fit in the address space and in this
+///      machine's memory (throws freqmc::invalid_argument).
+/// @return Ŝ on the grid, within kDirectAccuracy·Σ_i|w_i| = 1e-13·Σ_i|w_i| for Dim ≤ 3
+///         (measured: ~1e-17·Σ_i|w_i|), the same bits for any thread count.
 template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 Spectrum<Dim> direct_spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid) {
   detail::require_pattern<Pattern>();
@@ -395,6 +402,12 @@ Spectrum<Dim> direct_spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& 
 }
 
 /// The exact spectrum at each real frequency vector of `frequencies`.
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @param pattern the pattern.
+/// @param frequencies the real frequencies ω_m.
+/// @pre a by-axis copy of the pattern, when its view is not by axis, fits in the address
+///      space and in this machine's memory (throws freqmc::invalid_argument).
+/// @return Ŝ(ω_m) = Σ_i w_i e^{−2πi ω_m·x_i}, in the list's order.
 template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 Eigen::VectorXcd direct_spectrum(const Pattern& pattern, const FrequencyList<Dim>& frequencies) {
   detail::require_pattern<Pattern>();
@@ -414,6 +427,11 @@ Eigen::VectorXcd direct_spectrum(const Pattern& pattern, const FrequencyList<Dim
 }
 
 /// Ŝ(k) at one integer frequency.
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @param pattern the pattern.
+/// @param k the frequency.
+/// @pre |k_j| < 2^48 for every j (throws freqmc::invalid_argument).
+/// @return Ŝ(k) = Σ_i w_i e^{−2πi k·x_i}.
 template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 std::complex<double> direct_spectrum(const Pattern& pattern,
                                      const Frequency<std::decay_t<Pattern>::dimension>& k) {
@@ -437,6 +455,11 @@ inline double direct_cost(int dim, std::size_t points, std::size_t frequencies) 
 
 /// Ŝ on the grid, exactly: direct_spectrum(). With a tolerance (freqmc/fft.hpp), the
 /// non-uniform FFT where it is faster.
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @param pattern the pattern.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @pre as direct_spectrum() (throws freqmc::invalid_argument).
+/// @return direct_spectrum(pattern, grid).
 template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 Spectrum<Dim> spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid) {
   return direct_spectrum(pattern, grid);

@@ -53,6 +53,8 @@ class fft_error : public invalid_argument {
   using invalid_argument::invalid_argument;
 };
 
+/// FFTW's plans as RAII handles, planned under a lock and cached; aligned arrays;
+/// wisdom. The only part of freqmc that includes fftw3.h (GPL-2.0-or-later).
 namespace fftw {
 
 /// How hard the planner works (FFTW_ESTIMATE, FFTW_MEASURE, FFTW_PATIENT), or plans
@@ -64,8 +66,11 @@ enum class Kind { real_to_complex, complex_to_real, complex_forward, complex_bac
 
 /// A lock for the planner: lock(context) and unlock(context).
 struct PlannerLock {
+  /// Takes the lock; called with `context`.
   void (*lock)(void*) = nullptr;
+  /// Releases it; called with `context`.
   void (*unlock)(void*) = nullptr;
+  /// The argument of lock and unlock.
   void* context = nullptr;
 };
 
@@ -134,6 +139,8 @@ inline std::size_t transform_size(const std::vector<int>& dims) {
 
 /// Replaces the lock that serializes planning (see the header comment). Call it
 /// before any planning, from one thread; {nullptr, nullptr} restores freqmc's own.
+/// @param lock the lock, or {nullptr, nullptr}.
+/// @pre lock.lock and lock.unlock are both null or both set (throws freqmc::invalid_argument).
 inline void set_planner_lock(PlannerLock lock) {
   if ((lock.lock == nullptr) != (lock.unlock == nullptr))
     ::freqmc::detail::fail("a planner lock needs both lock and unlock, or neither");
@@ -141,10 +148,16 @@ inline void set_planner_lock(PlannerLock lock) {
 }
 
 /// An array from fftw_malloc (aligned for FFTW's SIMD), freed by fftw_free.
+/// @tparam T the element: double or std::complex<double> (or fftw_complex).
 template <class T>
 class AlignedArray {
  public:
+  /// The empty array (null data).
   AlignedArray() = default;
+  /// n elements, uninitialized.
+  /// @param n the number of elements.
+  /// @pre n elements fit in the address space and in this machine's memory (throws
+  ///      freqmc::invalid_argument); std::bad_alloc when fftw_malloc fails.
   explicit AlignedArray(std::size_t n) : size_(n) {
     ::freqmc::detail::check_allocation(n, sizeof(T), "an FFT array");
     if (n > 0) {
@@ -152,7 +165,12 @@ class AlignedArray {
       if (data_ == nullptr) throw std::bad_alloc();
     }
   }
+  /// Takes o's elements; o becomes empty.
+  /// @param o another array.
   AlignedArray(AlignedArray&& o) noexcept : data_(std::exchange(o.data_, nullptr)), size_(std::exchange(o.size_, 0)) {}
+  /// Exchanges the elements of this array and o.
+  /// @param o another array.
+  /// @return this array.
   AlignedArray& operator=(AlignedArray&& o) noexcept {
     std::swap(data_, o.data_);
     std::swap(size_, o.size_);
@@ -163,9 +181,18 @@ class AlignedArray {
   ~AlignedArray() {
     if (data_ != nullptr) fftw_free(data_);
   }
+  /// @{
+  /// @return the elements (null when empty).
   T* data() noexcept { return data_; }
   const T* data() const noexcept { return data_; }
+  /// @}
+  /// @return the number of elements.
   std::size_t size() const noexcept { return size_; }
+  /// @{
+  /// Unchecked access.
+  /// @param i the index.
+  /// @pre i < size() (FREQMC_ASSERT).
+  /// @return element i.
   T& operator[](std::size_t i) {
     FREQMC_ASSERT(i < size_);
     return data_[i];
@@ -174,6 +201,7 @@ class AlignedArray {
     FREQMC_ASSERT(i < size_);
     return data_[i];
   }
+  /// @}
 
  private:
   T* data_ = nullptr;
@@ -184,6 +212,19 @@ class AlignedArray {
 /// contiguous; for real transforms the complex side has dims.back()/2 + 1 there).
 class Plan {
  public:
+  /// Plans the transform (under the planner lock) on scratch arrays from fftw_malloc.
+  /// @param kind the transform.
+  /// @param dims the sizes, row-major.
+  /// @param rigor how hard FFTW plans.
+  /// @param threads FFTW's threads for this plan.
+  /// @pre kind and rigor are enumerators; dims is not empty, every size ≥ 1 and their
+  ///      product fits in std::size_t (throws freqmc::invalid_argument).
+  /// @pre 1 ≤ threads ≤ kMaxThreads, and threads = 1 unless FFTW's threads are linked
+  ///      (FREQMC_FFTW_THREADS) (throws freqmc::invalid_argument).
+  /// @pre 4·complex_size() complex values fit in the address space and in this machine's
+  ///      memory (throws freqmc::invalid_argument).
+  /// @pre FFTW makes the plan; for Rigor::wisdom_only, from imported wisdom (throws
+  ///      fft_error).
   Plan(Kind kind, std::vector<int> dims, Rigor rigor = Rigor::estimate, int threads = 1)
       : kind_(kind), dims_(std::move(dims)) {
     if (kind_ != Kind::real_to_complex && kind_ != Kind::complex_to_real && kind_ != Kind::complex_forward &&
@@ -239,24 +280,44 @@ class Plan {
     fftw_destroy_plan(plan_);
   }
 
+  /// @return the transform.
   Kind kind() const noexcept { return kind_; }
+  /// @return the sizes.
   const std::vector<int>& dims() const noexcept { return dims_; }
   /// Elements on the real side (Π dims) and on the complex side.
+  /// @return Π dims.
   std::size_t real_size() const noexcept { return real_size_; }
+  /// @return Π dims / dims.back() · (dims.back()/2 + 1) for a real transform, Π dims
+  ///         for a complex one.
   std::size_t complex_size() const noexcept { return complex_size_; }
 
   /// Real-to-complex on new arrays (of at least real_size() and complex_size()
   /// elements, aligned as fftw_malloc aligns). Thread-safe.
+  /// @param in real_size() doubles.
+  /// @param out complex_size() complex values: out[m] = Σ_n in[n] e^{−2πi Σ_j m_j n_j/dims_j}.
+  /// @pre the plan is real_to_complex; in and out are non-null, aligned as fftw_malloc
+  ///      aligns and distinct (throws freqmc::invalid_argument).
+  /// @pre in and out hold real_size() and complex_size() elements (not checked).
   void execute(double* in, std::complex<double>* out) const {
     require(Kind::real_to_complex, in, out);
     fftw_execute_dft_r2c(plan_, in, reinterpret_cast<fftw_complex*>(out));
   }
   /// Complex-to-real (the input is overwritten, as FFTW's c2r does).
+  /// @param in complex_size() complex values, overwritten.
+  /// @param out real_size() doubles: the unnormalized backward transform (sign +1).
+  /// @pre the plan is complex_to_real; in and out are non-null, aligned as fftw_malloc
+  ///      aligns and distinct (throws freqmc::invalid_argument).
+  /// @pre in and out hold complex_size() and real_size() elements (not checked).
   void execute(std::complex<double>* in, double* out) const {
     require(Kind::complex_to_real, out, in);
     fftw_execute_dft_c2r(plan_, reinterpret_cast<fftw_complex*>(in), out);
   }
   /// Complex-to-complex, forward or backward as planned.
+  /// @param in complex_size() complex values.
+  /// @param out complex_size() complex values (unnormalized, sign −1 forward, +1 backward).
+  /// @pre the plan is complex_forward or complex_backward; in and out are non-null,
+  ///      aligned as fftw_malloc aligns and distinct (throws freqmc::invalid_argument).
+  /// @pre in and out hold complex_size() elements (not checked).
   void execute(std::complex<double>* in, std::complex<double>* out) const {
     if (kind_ != Kind::complex_forward && kind_ != Kind::complex_backward)
       ::freqmc::detail::fail("this FFT plan is not complex-to-complex");
@@ -299,10 +360,20 @@ class Plan {
 /// output, the complex pass works in place there.
 class BatchedRealTransform {
  public:
+  /// @{
   /// Transforms per batch: rows (contiguous) and strided columns, whose batches are
   /// wider so that each strided step reads a run of kColumnBatch·16 bytes.
   static constexpr int kRowBatch = 8, kColumnBatch = 64;
+  /// @}
 
+  /// Plans the batches (under the planner lock).
+  /// @param dims the sizes, row-major, 2 or 3 of them.
+  /// @param rigor how hard FFTW plans.
+  /// @pre 2 ≤ dims.size() ≤ 3, every size ≥ 1 and their product fits in std::size_t; in
+  ///      3-D dims[1]·dims[2] ≤ INT_MAX/2 (throws freqmc::invalid_argument).
+  /// @pre rigor is an enumerator, and 3·complex_size() complex values fit in the address
+  ///      space and in this machine's memory (throws freqmc::invalid_argument).
+  /// @pre FFTW makes every batch's plan (throws fft_error).
   explicit BatchedRealTransform(std::vector<int> dims, Rigor rigor = Rigor::estimate) : dims_(std::move(dims)) {
     const int rank = static_cast<int>(dims_.size());
     if (rank < 2 || rank > 3) ::freqmc::detail::fail("a batched real FFT has rank 2 or 3, not ", rank);
@@ -356,11 +427,18 @@ class BatchedRealTransform {
     destroy_plans();
   }
 
+  /// @return Π dims.
   std::size_t real_size() const noexcept { return real_size_; }
+  /// @return Π dims / dims.back() · (dims.back()/2 + 1).
   std::size_t complex_size() const noexcept { return complex_size_; }
 
   /// in (real_size() doubles, left unchanged) → out (complex_size()), both aligned as
   /// fftw_malloc aligns, and distinct. Thread-safe.
+  /// @param in real_size() doubles.
+  /// @param out complex_size() complex values, as Plan's real_to_complex gives them.
+  /// @pre in and out are non-null, aligned as fftw_malloc aligns and distinct (throws
+  ///      freqmc::invalid_argument).
+  /// @pre in and out hold real_size() and complex_size() elements (not checked).
   void execute(double* in, std::complex<double>* out) const {
     for (double* p : {in, reinterpret_cast<double*>(out)})
       if (p == nullptr || fftw_alignment_of(p) != 0)
@@ -468,6 +546,12 @@ inline PlanCache& plan_cache() {
 
 /// The cached plan for (kind, dims, rigor, threads), made on first use. Plans are
 /// immutable and shared: execute them from any thread.
+/// @param kind the transform.
+/// @param dims the sizes, row-major.
+/// @param rigor how hard FFTW plans.
+/// @param threads FFTW's threads for the plan.
+/// @pre as Plan's constructor (throws freqmc::invalid_argument, fft_error).
+/// @return the shared plan.
 inline std::shared_ptr<const Plan> plan(Kind kind, const std::vector<int>& dims, Rigor rigor = Rigor::estimate,
                                         int threads = 1) {
   auto& cache = detail::plan_cache();
@@ -491,6 +575,8 @@ inline void clear_plan_cache() {
 
 /// Adds FFTW wisdom from a file (as written by export_wisdom). FFTW's reader checks the
 /// syntax; a file it refuses adds nothing.
+/// @param path the file.
+/// @pre FFTW reads wisdom from the file (throws fft_error).
 inline void import_wisdom(const std::string& path) {
   detail::PlannerGuard guard;
   if (fftw_import_wisdom_from_filename(path.c_str()) == 0)
@@ -498,6 +584,8 @@ inline void import_wisdom(const std::string& path) {
 }
 
 /// Writes FFTW's accumulated wisdom (plans measured so far) to a file.
+/// @param path the file.
+/// @pre FFTW writes the file (throws fft_error).
 inline void export_wisdom(const std::string& path) {
   detail::PlannerGuard guard;
   if (fftw_export_wisdom_to_filename(path.c_str()) == 0)

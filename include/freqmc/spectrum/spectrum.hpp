@@ -22,6 +22,14 @@ namespace freqmc {
 /// exact one otherwise (tol = 0 included). The choice is made for the plan the fast path
 /// then uses (the same points count, rounded as the plan cache rounds it, the same
 /// tolerance, capped at 1e-2), so the two cannot disagree.
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @param pattern the pattern.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @param tolerance tol: |Ŝ_computed(k) − Ŝ(k)| ≤ tol·Σ_i|w_i| for every k.
+/// @pre tolerance ≥ 0 (throws freqmc::invalid_argument; NaN too).
+/// @pre the chosen evaluator's arrays fit in this machine's memory (throws
+///      freqmc::invalid_argument).
+/// @return Ŝ on the grid.
 template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 Spectrum<Dim> spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid, double tolerance) {
   if (!(tolerance >= 0.0)) detail::fail("spectrum tolerance ", tolerance, " must be ≥ 0 (0: exact)");

@@ -32,11 +32,13 @@ namespace freqmc {
 
 /// A plan for fast spectra on one grid at one accuracy. Reusable across patterns and
 /// threads (operator() is const and thread-safe).
+/// @tparam Dim the dimension, 1 to 3.
 template <int Dim>
 class FastSpectrum {
   static_assert(Dim >= 1 && Dim <= 3, "freqmc: the fast evaluator handles 1, 2 and 3 dimensions");
 
  public:
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
 
   /// Choices the cost model makes unless given.
@@ -49,6 +51,16 @@ class FastSpectrum {
   };
 
   /// `points` is the expected N, for the cost model (0: assume N = grid size).
+  /// @param grid the frequencies ‖k‖∞ ≤ K.
+  /// @param tolerance tol: |Ŝ_fast(k) − Ŝ(k)| ≤ tol·Σ_i|w_i| for every k.
+  /// @param points the expected N.
+  /// @param options the upsampling and FFTW's rigor.
+  /// @pre 1e-14 ≤ tolerance ≤ 1e-2, and options.upsampling 0 or one of 1.25, 1.5, 2, 2.5, 3
+  ///      (throws freqmc::invalid_argument).
+  /// @pre a fine grid within FFTW's sizes and this machine's memory reaches the tolerance,
+  ///      and its grid and slab buffers fit in this machine's memory (throws
+  ///      freqmc::invalid_argument: use direct_spectrum).
+  /// @pre FFTW makes the plans (throws fft_error).
   FastSpectrum(const FrequencyGrid<Dim>& grid, double tolerance, std::size_t points = 0, Options options = {})
       : grid_(grid), tolerance_(tolerance) {
     if (!(tolerance >= 1e-14 && tolerance <= 1e-2))
@@ -81,15 +93,31 @@ class FastSpectrum {
       batched_ = std::make_shared<const fftw::BatchedRealTransform>(dims, options.rigor);
   }
 
+  /// @return the grid.
   const FrequencyGrid<Dim>& grid() const noexcept { return grid_; }
+  /// @return the tolerance asked for.
   double tolerance() const noexcept { return tolerance_; }
   /// The kernel's a-priori bound on |Ŝ_fast − Ŝ| / Σ|w_i| (≤ tolerance).
+  /// @return the bound.
   double error_bound() const noexcept { return params_.error_bound; }
+  /// @return the kernel's width W, in fine-grid cells.
   int width() const noexcept { return params_.kernel.width; }
+  /// @return β of the kernel φ(z) = (e^{β(√(1 − (2z/W)²) − 1)} − e^{−β}) / (1 − e^{−β})
+  ///         (Barnett, Magland & af Klinteberg 2019; spectrum/kernel.hpp).
   double beta() const noexcept { return params_.kernel.beta; }
+  /// @return the upsampling factor σ.
   double upsampling() const noexcept { return params_.upsampling; }
+  /// @return the fine grid's cells per axis, n.
   std::int64_t fine_size() const noexcept { return params_.fine; }
 
+  /// Ŝ on the plan's grid: spread onto the fine grid, FFT, deconvolve,
+  /// Ŝ(k) = B(k) / Π_j φ̂(k_j/n).
+  /// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+  /// @param pattern the pattern.
+  /// @pre the pattern's sorted copy and the spectrum fit in this machine's memory (throws
+  ///      freqmc::invalid_argument).
+  /// @return Ŝ, within tolerance()·Σ_i|w_i| (error_bound()·Σ_i|w_i|) of the exact one,
+  ///         the same bits for any thread count.
   template <class Pattern>
   Spectrum<Dim> operator()(const Pattern& pattern) const {
     detail::require_pattern<Pattern>();

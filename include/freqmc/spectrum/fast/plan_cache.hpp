@@ -63,6 +63,7 @@ std::shared_ptr<const FastSpectrum<Dim>> cached_fast_plan(const FrequencyGrid<Di
 }  // namespace detail
 
 /// The number of plans fast_spectrum() holds, in all dimensions.
+/// @return the count.
 inline std::size_t fast_plan_cache_size() {
   std::size_t count = 0;
   const auto add = [&count](auto& cache) {
@@ -89,6 +90,17 @@ inline void clear_fast_plan_cache() {
 
 /// Ŝ on the grid to within tol·Σ|w_i| by the non-uniform FFT, with a plan cached for
 /// later calls on the same grid and tolerance (clear_fast_plan_cache() releases them).
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @param pattern the pattern, Dim ≤ 3.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @param tolerance tol: |Ŝ_fast(k) − Ŝ(k)| ≤ tol·Σ_i|w_i| for every k.
+/// @pre 1e-14 ≤ tolerance ≤ 1e-2 (throws freqmc::invalid_argument; NaN too).
+/// @pre a fine grid within FFTW's sizes and this machine's memory reaches the tolerance
+///      (throws freqmc::invalid_argument: use direct_spectrum), and FFTW makes its plans
+///      (throws fft_error).
+/// @pre the pattern's sorted copy and the spectrum fit in this machine's memory (throws
+///      freqmc::invalid_argument).
+/// @return Ŝ on the grid, by the plan of (K, tol, N rounded up to a power of two).
 template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 Spectrum<Dim> fast_spectrum(const Pattern& pattern, const FrequencyGrid<Dim>& grid, double tolerance) {
   return (*detail::cached_fast_plan<Dim>(grid, tolerance, detail::as_view(pattern).size()))(pattern);
