@@ -56,6 +56,13 @@ inline void check_realizations(std::uint64_t first, std::uint64_t count, const c
 
 /// The estimate I_N = Σ_i w_i f(x_i) (compensated sum). Refuses a value of f that is not
 /// finite (naming the point) and a sum that overflows.
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @tparam F an integrand of the pattern's dimension (static_asserts say so).
+/// @param pattern the pattern.
+/// @param f the integrand.
+/// @pre every f(x_i) finite, every w_i f(x_i) and their sum finite (throws
+///      freqmc::invalid_argument).
+/// @return I_N = Σ_i w_i f(x_i).
 template <class Pattern, class F>
 double estimate(const Pattern& pattern, const F& f) {
   detail::require_pattern<Pattern>();
@@ -80,6 +87,13 @@ double estimate(const Pattern& pattern, const F& f) {
 }
 
 /// The error I_N − I, measured directly.
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @tparam F an integrand with integral() (static_asserts say so).
+/// @param pattern the pattern.
+/// @param f the integrand.
+/// @pre f.integral() finite, estimate()'s preconditions, and I_N − I finite (throws
+///      freqmc::invalid_argument).
+/// @return estimate(pattern, f) − f.integral().
 template <class Pattern, class F>
 double integration_error(const Pattern& pattern, const F& f) {
   detail::require_integral<F>();
@@ -91,6 +105,12 @@ double integration_error(const Pattern& pattern, const F& f) {
 }
 
 /// The integrand's spectrum f̂(k) on every k of the grid.
+/// @tparam F an integrand with coefficient(k) (a static_assert says so).
+/// @param f the integrand.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @pre the spectrum fits in memory (as Spectrum), f's preconditions on each k, and every
+///      f̂(k) finite (throws freqmc::invalid_argument).
+/// @return f̂(k) = ∫ f(x) e^{−2πi k·x} dx on the grid.
 template <class F, int Dim = F::dimension>
 Spectrum<Dim> integrand_spectrum(const F& f, const FrequencyGrid<Dim>& grid) {
   detail::require_coefficients<F>();
@@ -106,7 +126,9 @@ Spectrum<Dim> integrand_spectrum(const F& f, const FrequencyGrid<Dim>& grid) {
 }
 
 /// The error computed from the spectra, over the frequencies ‖k‖∞ ≤ K.
+/// I_N − I = (Ŝ(0) − 1)·f̂(0) + Σ_{k≠0} f̂(k)·conj(Ŝ(k)) (Durand 2011, eqs. 10–11).
 struct AliasingError {
+  /// The band: the frequencies ‖k‖∞ ≤ K.
   std::int64_t K = 0;
   /// dc_term + aliasing: the spectral prediction of I_N − I.
   double value = 0.0;
@@ -128,8 +150,10 @@ struct AliasingError {
   /// partial_sums[m] is `value` restricted to ‖k‖∞ ≤ m, m = 0 … K: how the sum converges.
   std::vector<double> partial_sums;
 
+  /// @return whether truncation_bound is present.
   bool bounded() const noexcept { return truncation_bound.has_value(); }
   /// What the truncation bound means, or why there is none.
+  /// @return a sentence (static storage).
   const char* truncation() const noexcept {
     return bounded() ? "rigorous: |error - value| <= Σ|w_i| · Σ_{‖k‖∞>K} |f̂(k)| + rounding_bound"
                      : "none: no finite bound on Σ_{‖k‖∞>K} |f̂(k)| (it diverges for a discontinuous integrand), "
@@ -142,6 +166,17 @@ struct AliasingError {
 /// when given, is a rigorous bound on Σ_{‖k‖∞>K} |f̂(k)| for the grid's K: ≥ 0, or +∞
 /// for none; NaN or negative is refused. Spectra with a value that is not finite are
 /// refused, naming the frequency.
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @param pattern the pattern (for Σ_i|w_i|).
+/// @param pattern_spectrum Ŝ on the grid.
+/// @param integrand_spectrum f̂ on the same grid.
+/// @param integrand_tail ≥ Σ_{‖k‖∞>K} |f̂(k)|, +∞ for none, or absent.
+/// @pre both spectra on the same grid (throws freqmc::invalid_argument).
+/// @pre integrand_tail, when given, ≥ 0 or +∞ (throws freqmc::invalid_argument).
+/// @pre every value of both spectra finite, and Σ|f̂(k)||Ŝ(k)| and the sum finite (throws
+///      freqmc::invalid_argument).
+/// @return the error's terms, their partial sums per shell ‖k‖∞ = m, and its bounds:
+///         truncation_bound = Σ_i|w_i|·integrand_tail (rounded up) when finite.
 template <class Pattern, int Dim>
 AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& pattern_spectrum,
                              const Spectrum<Dim>& integrand_spectrum, std::optional<double> integrand_tail = {}) {
@@ -201,6 +236,16 @@ AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& patter
 
 /// The error as aliasing at DC, from the pattern's exact spectrum `pattern_spectrum`
 /// (computed on the grid the analysis uses) and the integrand's coefficients.
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @tparam F an integrand with coefficient(k) (a static_assert says so); its tail_bound(K),
+///         if it has one, gives the truncation bound.
+/// @param pattern the pattern.
+/// @param pattern_spectrum Ŝ on the analysis' grid.
+/// @param f the integrand.
+/// @pre f's tail_bound(K), when it has one, ≥ 0 or +∞ (throws freqmc::invalid_argument).
+/// @pre as integrand_spectrum() and aliasing_error(pattern, Ŝ, f̂, tail) (throws
+///      freqmc::invalid_argument).
+/// @return the error as aliasing at DC over the grid of pattern_spectrum.
 template <class Pattern, class F, int Dim = F::dimension>
 AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& pattern_spectrum, const F& f) {
   detail::require_coefficients<F>();
@@ -215,6 +260,14 @@ AliasingError aliasing_error(const Pattern& pattern, const Spectrum<Dim>& patter
 
 /// The error as aliasing at DC over the frequencies of `grid` (the pattern's
 /// spectrum computed exactly).
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @tparam F an integrand with coefficient(k) (a static_assert says so).
+/// @param pattern the pattern.
+/// @param f the integrand.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @pre as direct_spectrum() and aliasing_error(pattern, Ŝ, f) (throws
+///      freqmc::invalid_argument).
+/// @return aliasing_error(pattern, direct_spectrum(pattern, grid), f).
 template <class Pattern, class F, int Dim = F::dimension>
 AliasingError aliasing_error(const Pattern& pattern, const F& f, const FrequencyGrid<Dim>& grid) {
   return aliasing_error(pattern, direct_spectrum(pattern, grid), f);
@@ -222,6 +275,14 @@ AliasingError aliasing_error(const Pattern& pattern, const F& f, const Frequency
 
 /// Which frequencies make the error: f̂(k)·conj(Ŝ(k)) at k ≠ 0, and the DC term
 /// (Ŝ(0) − 1)·f̂(0) at k = 0. Their sum over the grid is aliasing_error(...).value.
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @tparam F an integrand with coefficient(k) (a static_assert says so).
+/// @param pattern the pattern.
+/// @param f the integrand.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @pre as integrand_spectrum() and direct_spectrum(), and every contribution finite
+///      (throws freqmc::invalid_argument).
+/// @return the contributions on the grid.
 template <class Pattern, class F, int Dim = F::dimension>
 Spectrum<Dim> error_contributions(const Pattern& pattern, const F& f, const FrequencyGrid<Dim>& grid) {
   detail::require_coefficients<F>();

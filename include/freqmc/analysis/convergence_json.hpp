@@ -100,6 +100,13 @@ inline std::string json_name(const nlohmann::json& v, const std::string& where) 
 /// Writes a sweep's results (see above). Refuses a result that the reader would refuse:
 /// a cell whose errors and realizations differ in length, realizations that do not
 /// increase, values that are not finite, N = 0, unsafe names, two cells of one key.
+/// @param out the stream.
+/// @param result the sweep's results.
+/// @pre every cell: names non-empty UTF-8 without quotes, backslashes or control
+///      characters; N ≥ 1; as many errors as realizations; realizations strictly
+///      increasing; errors finite; seconds finite and ≥ 0; no two cells of one (sampler,
+///      integrand, N) (throws freqmc::invalid_argument).
+/// @pre the stream takes the text (throws freqmc::invalid_argument).
 inline void write_sweep_json(std::ostream& out, const SweepResult& result) {
   std::set<std::tuple<std::string, std::string, std::uint64_t>> keys;
   for (std::size_t i = 0; i < result.cells.size(); ++i) {
@@ -137,6 +144,10 @@ inline void write_sweep_json(std::ostream& out, const SweepResult& result) {
 }
 
 /// Reads what write_sweep_json writes, and any JSON of the same schema (see above).
+/// @param in the stream.
+/// @pre the input is valid JSON of the schema, whose cells keep write_sweep_json()'s
+///      preconditions (throws freqmc::invalid_argument, naming the place).
+/// @return the cells, sorted (SweepResult::sort()).
 inline SweepResult read_sweep_json(std::istream& in) {
   using json = nlohmann::json;
   detail::SweepJsonPlace place;

@@ -137,17 +137,29 @@ class ExactFormat {
 }  // namespace detail
 
 /// Real values on a FrequencyGrid (axis 0 fastest), e.g. a power spectrum.
+/// @tparam Dim the dimension.
 template <int Dim>
 class PowerSpectrum {
  public:
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// All zeros.
+  /// @param grid the frequencies.
+  /// @pre grid.size() doubles fit in the address space and in this machine's memory
+  ///      (throws freqmc::invalid_argument).
   explicit PowerSpectrum(const FrequencyGrid<Dim>& grid) : grid_(grid) {
     detail::check_allocation(grid.size(), sizeof(double), "a power spectrum");
     values_.assign(grid.size(), 0.0);
   }
+  /// @return the grid.
   const FrequencyGrid<Dim>& grid() const noexcept { return grid_; }
+  /// @return the number of values, grid().size().
   std::size_t size() const noexcept { return values_.size(); }
+  /// @{
   /// Unchecked access (FREQMC_ASSERT in debug builds); at() checks.
+  /// @param flat a flat index (FrequencyGrid::index()).
+  /// @pre flat < size() (FREQMC_ASSERT).
+  /// @return the value at grid().frequency(flat).
   double& operator[](std::size_t flat) {
     FREQMC_ASSERT(flat < values_.size());
     return values_[flat];
@@ -156,12 +168,21 @@ class PowerSpectrum {
     FREQMC_ASSERT(flat < values_.size());
     return values_[flat];
   }
+  /// @}
+  /// Unchecked access by frequency.
+  /// @param k a frequency of the grid.
+  /// @pre grid().contains(k) (FREQMC_ASSERT).
+  /// @return the value at k.
   double operator()(const Frequency<Dim>& k) const {
     FREQMC_ASSERT(grid_.contains(k));
     return values_[grid_.index(k)];
   }
   /// Checked access: throws for k outside the grid.
+  /// @param k a frequency of the grid.
+  /// @pre grid().contains(k) (throws freqmc::invalid_argument).
+  /// @return the value at k.
   double at(const Frequency<Dim>& k) const { return values_[grid_.checked_index(k)]; }
+  /// @return the size() values in flat order.
   const double* data() const noexcept { return values_.data(); }
 
  private:
@@ -219,6 +240,13 @@ struct ExactEvaluator {
 /// The periodogram P(k) = |Ŝ(k)|²/Σ_i w_i² on the grid, Ŝ exact (the same to a
 /// tolerance, by the FFT where faster: freqmc/fft.hpp). Invariant under a common
 /// scaling of the weights (see detail::periodogram_by).
+/// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+/// @param pattern the pattern.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @pre some weight is not zero (throws freqmc::invalid_argument).
+/// @pre as direct_spectrum(), and the power spectrum fits in memory (throws
+///      freqmc::invalid_argument).
+/// @return P(k) = |Ŝ(k)|²/Σ_i w_i² on the grid.
 template <class Pattern, int Dim = std::decay_t<Pattern>::dimension>
 PowerSpectrum<Dim> periodogram(const Pattern& pattern, const FrequencyGrid<Dim>& grid) {
   return detail::periodogram_by(pattern, grid, detail::ExactEvaluator{});
@@ -226,16 +254,25 @@ PowerSpectrum<Dim> periodogram(const Pattern& pattern, const FrequencyGrid<Dim>&
 
 /// The expected power spectrum E P(k), accumulated one periodogram at a time.
 /// Every update keeps the accumulator as it was when it refuses its input.
+/// @tparam Dim the dimension.
 template <int Dim>
 class ExpectedPower {
  public:
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// No realizations yet.
+  /// @param grid the frequencies.
+  /// @pre grid.size() RunningMoments fit in the address space and in this machine's memory
+  ///      (throws freqmc::invalid_argument).
   explicit ExpectedPower(const FrequencyGrid<Dim>& grid) : grid_(grid) {
     detail::check_allocation(grid.size(), sizeof(RunningMoments), "an expected power spectrum");
     moments_.assign(grid.size(), RunningMoments{});
   }
 
   /// Adds one periodogram; refuses a value that is not finite, naming its frequency.
+  /// @param p a periodogram.
+  /// @pre p on this grid, and every RunningMoments::add() of its values succeeds (throws
+  ///      freqmc::invalid_argument, the accumulator unchanged).
   void add(const PowerSpectrum<Dim>& p) {
     if (p.grid() != grid_) detail::fail("a periodogram on grid K = ", p.grid().bound(), " added to K = ", grid_.bound());
     std::vector<RunningMoments> next(moments_);
@@ -249,6 +286,9 @@ class ExpectedPower {
     moments_.swap(next);
   }
   /// This becomes the accumulation of both (another shard of realizations).
+  /// @param other another shard on the same grid.
+  /// @pre other on this grid, and every RunningMoments::merge() succeeds (throws
+  ///      freqmc::invalid_argument, the accumulator unchanged).
   void merge(const ExpectedPower& other) {
     if (other.grid_ != grid_)
       detail::fail("merging expected power spectra of different grids, K = ", other.grid_.bound(), " into K = ", grid_.bound());
@@ -263,18 +303,33 @@ class ExpectedPower {
     moments_.swap(next);
   }
 
+  /// @return the grid.
   const FrequencyGrid<Dim>& grid() const noexcept { return grid_; }
+  /// @return the number of periodograms accumulated.
   std::uint64_t realizations() const noexcept { return moments_.empty() ? 0 : moments_[0].count(); }
   /// E P(k) estimated, and its standard error over the realizations (+∞ for one). Both
   /// refuse k outside the grid and an accumulator without realizations.
+  /// @param k a frequency of the grid.
+  /// @pre grid().contains(k) and realizations() ≥ 1 (throws freqmc::invalid_argument).
+  /// @return the mean of P(k) over the realizations.
   double mean(const Frequency<Dim>& k) const { return moments_[checked_index(k)].mean(); }
+  /// The standard error of mean(k).
+  /// @param k a frequency of the grid.
+  /// @pre grid().contains(k) and realizations() ≥ 1 (throws freqmc::invalid_argument).
+  /// @return √(s²/n) over the n realizations; +∞ for one.
   double standard_error(const Frequency<Dim>& k) const { return moments_[checked_index(k)].standard_error(); }
   /// The moments at a flat index (checked).
+  /// @param flat a flat index (FrequencyGrid::index()).
+  /// @pre flat < grid().size() (throws freqmc::invalid_argument).
+  /// @return the running moments of P there.
   const RunningMoments& moments(std::size_t flat) const {
     if (flat >= moments_.size())
       detail::fail("flat index ", flat, " is outside the expected power's grid of ", moments_.size(), " frequencies");
     return moments_[flat];
   }
+  /// E P(k) estimated on the whole grid.
+  /// @pre realizations() ≥ 1 (throws freqmc::invalid_argument).
+  /// @return the means.
   PowerSpectrum<Dim> mean() const {
     require_realizations();
     PowerSpectrum<Dim> p(grid_);
@@ -284,6 +339,8 @@ class ExpectedPower {
 
   /// A shard on disk: "freqmc-expected-power Dim K" then, per frequency in flat order,
   /// "n mean M2 M3 M4" in 17 significant digits (exact for doubles), C locale.
+  /// @param out the stream (its format restored after).
+  /// @pre the stream takes the text (throws freqmc::invalid_argument).
   void save(std::ostream& out) const {
     const detail::ExactFormat format(out);
     out << "freqmc-expected-power " << Dim << ' ' << grid_.bound() << '\n';
@@ -293,6 +350,9 @@ class ExpectedPower {
     }
     if (!out) detail::fail("could not write an expected power spectrum");
   }
+  /// save() to a file.
+  /// @param path the file, created or truncated.
+  /// @pre the file opens and takes the text (throws freqmc::invalid_argument).
   void save(const std::string& path) const {
     std::ofstream out(path, std::ios::binary);
     if (!out) detail::fail("cannot open ", path, " to write an expected power spectrum");
@@ -309,6 +369,11 @@ class ExpectedPower {
   /// the input before anything is allocated for it (a row takes at least 9 bytes), and
   /// the rows are kept as they are read, so that a short file never costs what its
   /// header claims.
+  /// @param in the stream.
+  /// @param name what the messages call the input.
+  /// @pre the input is what save() writes, as said above (throws freqmc::invalid_argument,
+  ///      naming the line).
+  /// @return the accumulator saved.
   static ExpectedPower load(std::istream& in, const std::string& name = "expected power stream") {
     using detail::fail;
     const std::int64_t available = detail::remaining_bytes(in);
@@ -375,6 +440,10 @@ class ExpectedPower {
       if (c != ' ' && c != '\t' && c != '\n' && c != '\r') fail(name, ": content after the last row (", rows, " rows for K = ", K, ")");
     return ExpectedPower(*grid, std::move(moments));
   }
+  /// load() from a file.
+  /// @param path the file.
+  /// @pre the file opens and holds what save() writes (throws freqmc::invalid_argument).
+  /// @return the accumulator saved.
   static ExpectedPower load(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) detail::fail("cannot open ", path, " to read an expected power spectrum");
@@ -423,6 +492,16 @@ ExpectedPower<Dim> expected_power_by(const Generator& generator, std::size_t N, 
 /// E P(k) over realizations [first, first + count) of a generator's N-point patterns,
 /// each periodogram exact (to a tolerance, by the FFT where faster: freqmc/fft.hpp).
 /// count ≥ 1, and the range must not pass 2^64 − 1.
+/// @tparam Generator a pattern generator G(N, realization) (a static_assert says so).
+/// @param generator the generator.
+/// @param N the number of points of each pattern.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @param first the first realization.
+/// @param count the number of realizations.
+/// @pre count ≥ 1 and first + count ≤ 2^64 − 1 (throws freqmc::invalid_argument).
+/// @pre the generator's and periodogram()'s preconditions for each realization (throws
+///      freqmc::invalid_argument, naming the realization).
+/// @return the accumulated E P(k).
 template <class Generator, int Dim = Generator::dimension>
 ExpectedPower<Dim> expected_power(const Generator& generator, std::size_t N, const FrequencyGrid<Dim>& grid,
                                   std::uint64_t first, std::uint64_t count) {
@@ -432,10 +511,16 @@ ExpectedPower<Dim> expected_power(const Generator& generator, std::size_t N, con
 
 /// A radial profile: ring m holds the frequencies k ≠ 0 with m·width ≤ |k|₂ < (m+1)·width.
 struct RadialProfile {
+  /// The rings' width.
   double width = 1.0;
+  /// Ring centers, (m + 1/2)·width.
   std::vector<double> radius;      // ring centers, (m + 1/2)·width
+  /// Mean of the values over the ring (NaN for an empty ring).
   std::vector<double> mean;        // mean of the values over the ring (NaN for an empty ring)
+  /// 10·log10(variance / mean²) over the ring, dB (−∞ if constant, NaN if empty)
+  /// (Schlömer & Deussen 2011).
   std::vector<double> anisotropy;  // 10·log10(variance / mean²) over the ring, dB (−∞ if constant, NaN if empty)
+  /// Frequencies in the ring.
   std::vector<std::size_t> count;  // frequencies in the ring
 };
 
@@ -444,6 +529,11 @@ struct RadialProfile {
 /// frequency (ring 0 for width ≤ 1: |k|₂ ≥ 1) has count 0 and a NaN mean: no value, not
 /// a power of 0. The width must be finite and positive, and give no more rings than the
 /// grid has frequencies.
+/// @param p the power spectrum.
+/// @param width the rings' width.
+/// @pre width positive and finite, and ⌊K/width⌋ ≤ p.size() (throws freqmc::invalid_argument).
+/// @pre every value added to a ring finite (throws freqmc::invalid_argument, naming k).
+/// @return ⌊K/width⌋ rings: their centers, means, anisotropies and counts.
 template <int Dim>
 RadialProfile radial_average(const PowerSpectrum<Dim>& p, double width = 1.0) {
   if (!(width > 0.0 && std::isfinite(width))) detail::fail("ring width ", width, " must be positive and finite");
@@ -483,6 +573,8 @@ RadialProfile radial_average(const PowerSpectrum<Dim>& p, double width = 1.0) {
 }
 
 /// CSV of a power spectrum: k_0, …, k_{Dim−1}, value.
+/// @param out the stream (17 significant digits, C locale; its format restored after).
+/// @param p the power spectrum, a row per frequency in flat order.
 template <int Dim>
 void write_csv(std::ostream& out, const PowerSpectrum<Dim>& p) {
   const detail::ExactFormat format(out);
@@ -496,6 +588,9 @@ void write_csv(std::ostream& out, const PowerSpectrum<Dim>& p) {
 }
 
 /// CSV of a radial profile: radius, mean, anisotropy_db, count.
+/// @param out the stream (17 significant digits, C locale; its format restored after).
+/// @param r the profile, a row per ring.
+/// @pre r's four vectors have the same length (throws freqmc::invalid_argument).
 inline void write_csv(std::ostream& out, const RadialProfile& r) {
   const std::size_t rings = r.radius.size();
   if (r.mean.size() != rings || r.anisotropy.size() != rings || r.count.size() != rings)

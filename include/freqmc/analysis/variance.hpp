@@ -89,19 +89,33 @@ inline void check_strata(std::int64_t n, const char* what) {
 /// Independent uniform points with weights 1/N: μ(k) = [k = 0], C(k, k) = 1/N (k ≠ 0).
 template <int Dim>
 struct PoissonMoments {
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
   /// N ≥ 1 points.
+  /// @param points N.
+  /// @pre N ≥ 1 (throws freqmc::invalid_argument).
   PoissonMoments(std::size_t points) : N(points) {
     if (N == 0) detail::fail("PoissonMoments: N = 0 points (a pattern needs at least one)");
   }
+  /// The number of points N.
   std::size_t N;
+  /// @return true: independent uniform points are stationary.
   bool stationary() const noexcept { return true; }
+  /// @return no lattice of cross terms (zeros).
   std::array<std::int64_t, Dim> period() const noexcept { return {}; }
+  /// @param k the frequency.
+  /// @return μ(k) = E Ŝ(k) = [k = 0].
   std::complex<double> mean(const Frequency<Dim>& k) const noexcept { return max_norm<Dim>(k) == 0 ? 1.0 : 0.0; }
+  /// @param k a frequency.
+  /// @param l a frequency.
+  /// @return C(k, l) = [k = l ≠ 0]/N.
   std::complex<double> covariance(const Frequency<Dim>& k, const Frequency<Dim>& l) const noexcept {
     return k == l && max_norm<Dim>(k) != 0 ? 1.0 / static_cast<double>(N) : 0.0;
   }
+  /// Independent points: Var(Σ r(x_i)/N) = ‖r‖²/N for a zero-mean r.
+  /// @return 1/N.
   double remainder_factor() const noexcept { return 1.0 / static_cast<double>(N); }  // independent points
+  /// @return sup_{k≠0} |μ(k)|² = 0.
   double max_mean_power() const noexcept { return 0.0; }                               // sup_{k≠0} |μ(k)|²
 };
 
@@ -110,26 +124,40 @@ struct PoissonMoments {
 /// (sum over cells of independent offsets; the cross terms need k ≡ k' mod n).
 template <int Dim>
 struct JitteredMoments {
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
   /// n ≥ 1 strata per axis, at most 2^62 (k mod n stays within 64 bits).
+  /// @param strata n.
+  /// @pre 1 ≤ n ≤ 2^62 (throws freqmc::invalid_argument).
   JitteredMoments(std::int64_t strata) : n(strata) { detail::check_strata(n, "JitteredMoments: strata per axis n"); }
+  /// The strata per axis n.
   std::int64_t n;
+  /// @return false: plain jitter is not stationary.
   bool stationary() const noexcept { return false; }
+  /// @return (n, …, n): C(k, k') ≠ 0 only for k − k' ∈ nZ^Dim.
   std::array<std::int64_t, Dim> period() const noexcept {
     std::array<std::int64_t, Dim> p;
     p.fill(n);
     return p;
   }
+  /// @param k the frequency.
+  /// @return φ_D(k) = Π_j φ(k_j/n), φ(ν) = e^{−iπν} sin(πν)/(πν) (1 at ν = 0).
   std::complex<double> phi(const Frequency<Dim>& k) const noexcept {
     std::complex<double> v = 1.0;
     for (auto kj : k) v *= detail::uniform_characteristic(kj, n);
     return v;
   }
+  /// @param k the frequency.
+  /// @return μ(k) = φ_D(k)·[n | k].
   std::complex<double> mean(const Frequency<Dim>& k) const noexcept {
     for (auto kj : k)
       if (!detail::divides(n, kj)) return 0.0;
     return phi(k);
   }
+  /// @param k a frequency.
+  /// @param l a frequency.
+  /// @return C(k, l) = (1/N)·[n | k − l]·(φ_D(k − l) − φ_D(k)·conj φ_D(l)); at l = k,
+  ///         (1 − Π_j |φ(k_j/n)|²)/N without cancellation.
   std::complex<double> covariance(const Frequency<Dim>& k, const Frequency<Dim>& l) const noexcept {
     if (k == l) {
       // 1 − Π_j(1 − a_j), a_j = 1 − |φ(k_j/n)|², accumulated as t + a(1 − t): no
@@ -148,9 +176,12 @@ struct JitteredMoments {
     }
     return (phi(d) - phi(k) * std::conj(phi(l))) / cells();
   }
+  /// @return N = n^Dim.
   double cells() const noexcept { return std::pow(static_cast<double>(n), Dim); }
   /// Independent points, one per cell: Var(Σ r(x_c)/N) ≤ Σ_c E r(x_c)²/N² = ‖r‖²/N.
+  /// @return 1/N.
   double remainder_factor() const noexcept { return 1.0 / cells(); }
+  /// @return sup_{k≠0} |μ(k)|² = 0 (φ(m) = 0 at integers m ≠ 0).
   double max_mean_power() const noexcept { return 0.0; }  // φ(m) = 0 at integers m ≠ 0
 };
 
@@ -162,16 +193,24 @@ struct JitteredMoments {
 ///   h(k, k') = φ(k/N) conj φ(k'/N)·(N²[N | k][N | k'] − N[N | k − k'])/(N(N − 1)).
 template <int Dim>
 struct LatinHypercubeMoments {
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
   /// N ≥ 1 points (strata per axis), at most 2^62.
+  /// @param points N.
+  /// @pre 1 ≤ N ≤ 2^62 (throws freqmc::invalid_argument).
   LatinHypercubeMoments(std::int64_t points) : N(points) { detail::check_strata(N, "LatinHypercubeMoments: points N"); }
+  /// The number of points N.
   std::int64_t N;
+  /// @return false: a Latin hypercube is not stationary.
   bool stationary() const noexcept { return false; }
+  /// @return (N, …, N): the lattice of its cross terms.
   std::array<std::int64_t, Dim> period() const noexcept {
     std::array<std::int64_t, Dim> p;
     p.fill(N);
     return p;
   }
+  /// @param k the frequency.
+  /// @return μ(k) = Π_j φ(k_j/N)·[N | k_j].
   std::complex<double> mean(const Frequency<Dim>& k) const noexcept {
     std::complex<double> v = 1.0;
     for (auto kj : k) {
@@ -180,6 +219,10 @@ struct LatinHypercubeMoments {
     }
     return v;
   }
+  /// @param k a frequency.
+  /// @param l a frequency.
+  /// @return C(k, l) = E[Ŝ(k) conj Ŝ(l)] − μ(k) conj μ(l) (the second moment of the class
+  ///         comment); variance(k) at l = k.
   std::complex<double> covariance(const Frequency<Dim>& k, const Frequency<Dim>& l) const noexcept {
     const double n = static_cast<double>(N);
     if (k == l) return variance(k);
@@ -203,6 +246,8 @@ struct LatinHypercubeMoments {
   /// (1 − |φ_j|²)/N, and m ≥ 2 gives 1/N + (N − 1)/N·Π_j h_j, whose second term is at
   /// most Π_j|φ_j|²/(N(N − 1)^{m−1}) ≤ 1/(2N) in size (N ≥ 3; N = 2: |φ(1/2)|⁴ =
   /// 16/π⁴ < 1/2): no cancellation.
+  /// @param k the frequency.
+  /// @return C(k, k).
   double variance(const Frequency<Dim>& k) const noexcept {
     const double n = static_cast<double>(N);
     int moving = 0, axis = 0;
@@ -220,34 +265,51 @@ struct LatinHypercubeMoments {
   /// Var_LHS ≤ N/(N − 1)·Var_MC = ‖r‖²/(N − 1) (A. B. Owen, "Monte Carlo variance of
   /// scrambled net quadrature", SIAM J. Numer. Anal. 34(5), 1997, for Latin hypercubes);
   /// N = 1 is one uniform point, Var = ‖r‖².
+  /// @return 1/(N − 1), or 1 for N = 1.
   double remainder_factor() const noexcept { return N == 1 ? 1.0 : 1.0 / (static_cast<double>(N) - 1.0); }
+  /// @return sup_{k≠0} |μ(k)|² = 0.
   double max_mean_power() const noexcept { return 0.0; }
 };
 
 /// A deterministic pattern: μ(k) = Ŝ(k) (exact, on the grid it was made for), C = 0.
 template <int Dim>
 struct FixedPatternMoments {
+  /// The dimension, Dim.
   static constexpr int dimension = Dim;
+  /// Ŝ on the grid the model was made for.
   Spectrum<Dim> spectrum;
+  /// Σ_i |w_i|.
   double mass = 0.0;  // Σ_i |w_i|
+  /// @tparam Pattern a SamplingPattern<Dim> or a SamplingPatternView<Dim> (a static_assert says so).
+  /// @param p the pattern.
+  /// @param grid the frequencies ‖k‖∞ ≤ K of its spectrum.
+  /// @pre as direct_spectrum() (throws freqmc::invalid_argument).
   template <class Pattern>
   FixedPatternMoments(const Pattern& p, const FrequencyGrid<Dim>& grid)
       : spectrum(direct_spectrum(p, grid)), mass(detail::weight_mass(detail::as_view(p))) {
     detail::require_pattern<Pattern>();
   }
+  /// @return true: no randomness, no cross terms.
   bool stationary() const noexcept { return true; }  // no randomness: no cross terms
+  /// @return no lattice of cross terms (zeros).
   std::array<std::int64_t, Dim> period() const noexcept { return {}; }
   /// Ŝ(k) on the grid the model was made for; refused outside it.
+  /// @param k the frequency.
+  /// @pre k on the model's grid (throws freqmc::invalid_argument).
+  /// @return μ(k) = Ŝ(k).
   std::complex<double> mean(const Frequency<Dim>& k) const {
     if (!spectrum.grid().contains(k))
       detail::fail("FixedPatternMoments: its spectrum was computed for K = ", spectrum.grid().bound(), ", and k = ",
                    detail::text<Dim>(k), " lies outside");
     return spectrum(k);
   }
+  /// @return C = 0: a deterministic pattern.
   std::complex<double> covariance(const Frequency<Dim>&, const Frequency<Dim>&) const noexcept { return 0.0; }
+  /// @return 0: a deterministic pattern has no variance.
   double remainder_factor() const noexcept { return 0.0; }  // deterministic
   /// sup over all k ≠ 0 (in the band or not) of |Ŝ(k)|² ≤ (Σ_i|w_i|)², for weights of
   /// either sign.
+  /// @return (Σ_i|w_i|)².
   double max_mean_power() const noexcept { return mass * mass; }
 };
 
@@ -255,31 +317,48 @@ struct FixedPatternMoments {
 /// μ'(k) = 0 and C'(k, k') = [k = k']·E|Ŝ(k)|² = [k = k'](C(k, k) + |μ(k)|²); Ŝ'(0) = Ŝ(0).
 template <class Model>
 struct ShiftedMoments {
+  /// The dimension, the base model's.
   static constexpr int dimension = Model::dimension;
+  /// The model of the pattern before the shift.
   Model base;
+  /// @return true: a random shift makes any pattern stationary.
   bool stationary() const noexcept { return true; }
+  /// @return no lattice of cross terms (zeros).
   std::array<std::int64_t, dimension> period() const noexcept { return {}; }
+  /// @param k the frequency.
+  /// @pre the base model's preconditions at k = 0 (FixedPatternMoments throws outside its grid).
+  /// @return μ'(k) = [k = 0]·μ(0).
   std::complex<double> mean(const Frequency<dimension>& k) const {
     return max_norm<dimension>(k) == 0 ? base.mean(k) : 0.0;
   }
+  /// @param k a frequency.
+  /// @param l a frequency.
+  /// @pre the base model's preconditions at k (FixedPatternMoments throws outside its grid).
+  /// @return C'(k, l) = [k = l]·(C(k, k) + |μ(k)|²) for k ≠ 0, C(0, 0) at k = l = 0.
   std::complex<double> covariance(const Frequency<dimension>& k, const Frequency<dimension>& l) const {
     if (k != l) return 0.0;
     if (max_norm<dimension>(k) == 0) return base.covariance(k, k);
     return base.covariance(k, k) + std::norm(base.mean(k));
   }
   /// Var(R) = E_u Var(R | u) + Var_u E(R | u) ≤ (base factor + sup_{k≠0}|μ(k)|²)·‖r‖².
+  /// @return base.remainder_factor() + base.max_mean_power().
   double remainder_factor() const { return base.remainder_factor() + base.max_mean_power(); }
+  /// @return sup_{k≠0} |μ'(k)|² = 0.
   double max_mean_power() const noexcept { return 0.0; }
 };
 
 /// The variance and bias of I_N predicted from spectra, over the frequencies of a grid.
 struct VariancePrediction {
+  /// Var[I_N] over the band.
   double variance = 0.0;  // Var[I_N]
+  /// E[I_N] − I over the band.
   double bias = 0.0;      // E[I_N] − I
+  /// true: Σ_k |f̂(k)|² C(k, k); false: the full form with cross terms.
   bool stationary = true; // true: Σ_k |f̂(k)|² C(k, k); false: the full form with cross terms
   /// ≥ |√Var[I_N] − √variance|, what the band leaves out, when it is known (absent when
   /// the integrand gives neither ∫f² nor a finite tail bound).
   std::optional<double> std_truncation_bound;
+  /// @return which form was computed, as a sentence (static storage).
   const char* form() const noexcept {
     return stationary ? "stationary: sum over k of |f(k)|^2 C(k,k)"
                       : "full second-moment form: cross terms C(k,k') for k - k' on the pattern's lattice";
@@ -292,6 +371,19 @@ struct VariancePrediction {
 /// Σ_{‖k‖∞≤K}|f̂(k)|² when f knows ‖f‖², else at most (Σ_{‖k‖∞>K}|f̂(k)|)²; and by
 /// Minkowski |√Var[I_N] − √variance| ≤ √Var R. Cost: O(|grid|) for stationary models,
 /// O(|grid|·Π_j(2K/p_j + 1)) with cross terms on the lattice p (for jitter p = n).
+/// Var[I_N] = Σ_{k,k'} f̂(k) conj f̂(k') conj C(k, k'), E I_N − I = Σ_k f̂(k) conj μ(k) − f̂(0).
+/// @tparam Model a second-moment model of dimension Dim (a static_assert says so).
+/// @tparam F an integrand with coefficient(k) (a static_assert says so).
+/// @param model the pattern's second-moment model.
+/// @param f the integrand.
+/// @param grid the band ‖k‖∞ ≤ K.
+/// @pre as integrand_spectrum() (throws freqmc::invalid_argument).
+/// @pre f.squared_norm(), when f has one, finite and ≥ 0; else f.tail_bound(K), when it
+///      has one, ≥ 0 or +∞ (throws freqmc::invalid_argument).
+/// @pre the model's preconditions on the grid's frequencies, and the sums finite (throws
+///      freqmc::invalid_argument).
+/// @return the variance, the bias, the form used, and a bound on what the band leaves out
+///         of the standard deviation when one is known.
 template <class Model, class F, int Dim = F::dimension>
 VariancePrediction predicted_variance(const Model& model, const F& f, const FrequencyGrid<Dim>& grid) {
   detail::require_coefficients<F>();
@@ -358,6 +450,18 @@ VariancePrediction predicted_variance(const Model& model, const F& f, const Freq
 /// The measured statistics of the error I_N − I over realizations [first, first + count)
 /// of a generator: mean (the bias), variance and their standard errors, mergeable
 /// across shards (RunningMoments).
+/// @tparam Generator a pattern generator G(N, realization) (a static_assert says so).
+/// @tparam F an integrand with integral() (a static_assert says so).
+/// @param generator the generator.
+/// @param N the number of points of each pattern.
+/// @param f the integrand.
+/// @param first the first realization.
+/// @param count the number of realizations.
+/// @pre count ≥ 1 and first + count ≤ 2^64 − 1 (throws freqmc::invalid_argument).
+/// @pre the generator's and integration_error()'s preconditions for each realization,
+///      and each error accepted by RunningMoments::add() (throws freqmc::invalid_argument,
+///      naming the realization).
+/// @return the moments of I_N − I over the realizations.
 template <class Generator, class F>
 RunningMoments measured_error(const Generator& generator, std::size_t N, const F& f, std::uint64_t first,
                               std::uint64_t count) {
