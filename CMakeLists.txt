@@ -95,10 +95,13 @@ if(PROJECT_IS_TOP_LEVEL)
     # One comment before a group (@{ … @}) documents each member in it: a const and a
     # non-const overload.
     set(DOXYGEN_DISTRIBUTE_GROUP_DOC YES)
-    # The annotations read as what a host build compiles; the C++20 concepts are shown.
+    # The annotations read as a host build compiles them (their definitions in
+    # sequences/config.hpp, which stay documented); the C++20 concepts are shown.
     set(DOXYGEN_MACRO_EXPANSION YES)
     set(DOXYGEN_EXPAND_ONLY_PREDEF YES)
-    set(DOXYGEN_PREDEFINED "FREQMC_HOST_DEVICE=" "FREQMC_NOEXCEPT=noexcept" "__cpp_concepts=201907L")
+    set(DOXYGEN_INCLUDE_PATH "${PROJECT_SOURCE_DIR}/include")
+    set(DOXYGEN_EXPAND_AS_DEFINED FREQMC_HOST_DEVICE FREQMC_NOEXCEPT)
+    set(DOXYGEN_PREDEFINED "__cpp_concepts=201907L")
     doxygen_add_docs(docs "${PROJECT_SOURCE_DIR}/include/freqmc" "${PROJECT_SOURCE_DIR}/README.md"
       COMMENT "The API reference, into ${PROJECT_BINARY_DIR}/docs/html")
   endif()
