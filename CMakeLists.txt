@@ -104,6 +104,28 @@ if(PROJECT_IS_TOP_LEVEL)
     set(DOXYGEN_PREDEFINED "__cpp_concepts=201907L")
     doxygen_add_docs(docs "${PROJECT_SOURCE_DIR}/include/freqmc" "${PROJECT_SOURCE_DIR}/README.md"
       COMMENT "The API reference, into ${PROJECT_BINARY_DIR}/docs/html")
+    # With the test suite, a test: the reference of the headers, every Doxygen warning an
+    # error (an undocumented member, parameter or result), but for the headers named
+    # here, whose comments are not yet in Doxygen form.
+    if(FREQMC_BUILD_TESTS)
+      set(FREQMC_DOCS_NOT_YET_CHECKED
+        "${PROJECT_SOURCE_DIR}/include/freqmc/integrands/sweep_families.hpp"
+        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/sweep_prediction.hpp"
+        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/convergence.hpp")
+      list(JOIN FREQMC_DOCS_NOT_YET_CHECKED "\" \"" docs_excluded)
+      file(WRITE "${PROJECT_BINARY_DIR}/Doxyfile.docs-check"
+        "@INCLUDE = \"${PROJECT_BINARY_DIR}/Doxyfile.docs\"\n"
+        "INPUT = \"${PROJECT_SOURCE_DIR}/include/freqmc\"\n"
+        "EXCLUDE = \"${docs_excluded}\"\n"
+        "OUTPUT_DIRECTORY = \"${PROJECT_BINARY_DIR}/docs-check\"\n"
+        "USE_MDFILE_AS_MAINPAGE =\n"
+        "QUIET = YES\n"
+        "WARN_AS_ERROR = FAIL_ON_WARNINGS\n")
+      add_test(NAME "docs: the reference has no warnings"
+        COMMAND "${DOXYGEN_EXECUTABLE}" "${PROJECT_BINARY_DIR}/Doxyfile.docs-check"
+        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+      set_tests_properties("docs: the reference has no warnings" PROPERTIES TIMEOUT 60)
+    endif()
   endif()
 endif()
 
