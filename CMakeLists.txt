@@ -82,14 +82,50 @@ if(PROJECT_IS_TOP_LEVEL)
   if(DOXYGEN_FOUND)
     set(DOXYGEN_PROJECT_NAME "freqmc")
     set(DOXYGEN_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/docs")
-    set(DOXYGEN_EXTRACT_ALL YES)
+    # Only what is documented is extracted, so that Doxygen names every public function,
+    # class or member without a comment and every function whose parameters are not all
+    # documented (@param), or whose result is not (@return).
+    set(DOXYGEN_EXTRACT_ALL NO)
     set(DOXYGEN_EXCLUDE_PATTERNS "*/detail/*")
     set(DOXYGEN_EXCLUDE_SYMBOLS "detail" "*::detail::*")
     set(DOXYGEN_USE_MDFILE_AS_MAINPAGE "${PROJECT_SOURCE_DIR}/README.md")
     set(DOXYGEN_GENERATE_LATEX NO)
-    set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)
+    set(DOXYGEN_WARN_IF_UNDOCUMENTED YES)
+    set(DOXYGEN_WARN_NO_PARAMDOC YES)
+    # One comment before a group (@{ … @}) documents each member in it: a const and a
+    # non-const overload.
+    set(DOXYGEN_DISTRIBUTE_GROUP_DOC YES)
+    # The annotations read as a host build compiles them (their definitions in
+    # sequences/config.hpp, which stay documented); the C++20 concepts are shown.
+    set(DOXYGEN_MACRO_EXPANSION YES)
+    set(DOXYGEN_EXPAND_ONLY_PREDEF YES)
+    set(DOXYGEN_INCLUDE_PATH "${PROJECT_SOURCE_DIR}/include")
+    set(DOXYGEN_EXPAND_AS_DEFINED FREQMC_HOST_DEVICE FREQMC_NOEXCEPT)
+    set(DOXYGEN_PREDEFINED "__cpp_concepts=201907L")
     doxygen_add_docs(docs "${PROJECT_SOURCE_DIR}/include/freqmc" "${PROJECT_SOURCE_DIR}/README.md"
       COMMENT "The API reference, into ${PROJECT_BINARY_DIR}/docs/html")
+    # With the test suite, a test: the reference of the headers, every Doxygen warning an
+    # error (an undocumented member, parameter or result), but for the headers named
+    # here, whose comments are not yet in Doxygen form.
+    if(FREQMC_BUILD_TESTS)
+      set(FREQMC_DOCS_NOT_YET_CHECKED
+        "${PROJECT_SOURCE_DIR}/include/freqmc/integrands/sweep_families.hpp"
+        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/sweep_prediction.hpp"
+        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/convergence.hpp")
+      list(JOIN FREQMC_DOCS_NOT_YET_CHECKED "\" \"" docs_excluded)
+      file(WRITE "${PROJECT_BINARY_DIR}/Doxyfile.docs-check"
+        "@INCLUDE = \"${PROJECT_BINARY_DIR}/Doxyfile.docs\"\n"
+        "INPUT = \"${PROJECT_SOURCE_DIR}/include/freqmc\"\n"
+        "EXCLUDE = \"${docs_excluded}\"\n"
+        "OUTPUT_DIRECTORY = \"${PROJECT_BINARY_DIR}/docs-check\"\n"
+        "USE_MDFILE_AS_MAINPAGE =\n"
+        "QUIET = YES\n"
+        "WARN_AS_ERROR = FAIL_ON_WARNINGS\n")
+      add_test(NAME "docs: the reference has no warnings"
+        COMMAND "${DOXYGEN_EXECUTABLE}" "${PROJECT_BINARY_DIR}/Doxyfile.docs-check"
+        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+      set_tests_properties("docs: the reference has no warnings" PROPERTIES TIMEOUT 60)
+    endif()
   endif()
 endif()
 
