@@ -93,7 +93,7 @@ std::vector<Sampler2> samplers() {
       {sweep_sampler("independent", patterns::Poisson<2>{1}), all},
       {sweep_sampler("jittered", patterns::Jittered<2>{1}), powers_of_two(4, 16, 2)},
       {sweep_sampler("sobol_owen", patterns::Sobol<2>{1}), all},
-      {sweep_sampler("pmj02", patterns::PMJ02{1}), all},
+      {sweep_sampler("pmj02", patterns::Pmj02<2>{1}), all},
       {sweep_sampler("halton_owen", patterns::Halton<2>{1}), all},
       {sweep_sampler("lattice_shifted", patterns::LatticeSequence<2>{1, true}), all},
       {sweep_sampler("poisson_disk", patterns::PoissonDisk<2>{1}), all},
@@ -128,7 +128,7 @@ void large_N(benchmark::State& state, SweepSampler<2> sampler) {
 BENCHMARK_CAPTURE(large_N, independent, sweep_sampler("independent", patterns::Poisson<2>{1}))->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(large_N, jittered, sweep_sampler("jittered", patterns::Jittered<2>{1}))->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(large_N, sobol_owen, sweep_sampler("sobol_owen", patterns::Sobol<2>{1}))->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK_CAPTURE(large_N, pmj02, sweep_sampler("pmj02", patterns::PMJ02{1}))->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(large_N, pmj02, sweep_sampler("pmj02", patterns::Pmj02<2>{1}))->Iterations(1)->Unit(benchmark::kSecond);
 
 // A regular grid with a random shift integrates exactly what has no frequency at or
 // above its rate n (Durand 2011 §2.3): band |k|∞ ≤ 10, exact from n = 11 on.

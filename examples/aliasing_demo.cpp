@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   using IS = patterns::Importance<patterns::LinearDensity, patterns::Jittered<1>>;
   const patterns::LinearDensity ramp(0.6);
   const std::vector<Case<1>> one = {
-      {"regular (trapezoid)", patterns::regular<1>(32)},
+      {"regular (trapezoid)", patterns::regular_grid<1>(32)},
       {"regular + random shift", patterns::CranleyPatterson<patterns::Regular<1>>{{}, 1}(32, 0)},
       {"Poisson (random)", patterns::Poisson<1>{1}(32, 0)},
       {"jittered", patterns::Jittered<1>{1}(32, 0)},
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
 
   // 2-D: 64 points each.
   const std::vector<Case<2>> two = {
-      {"regular 8x8", patterns::regular<2>(8)},
+      {"regular 8x8", patterns::regular_grid<2>(8)},
       {"regular + random shift", patterns::CranleyPatterson<patterns::Regular<2>>{{}, 1}(64, 0)},
       {"Poisson (random)", patterns::Poisson<2>{1}(64, 0)},
       {"jittered 8x8", patterns::Jittered<2>{1}(64, 0)},

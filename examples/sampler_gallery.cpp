@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
   show(dir, "lattice_sequence_shifted", patterns::LatticeSequence<2>{1, true});
   show(dir, "multi_jittered", patterns::MultiJittered{1});
   show(dir, "correlated_multi_jittered", patterns::CorrelatedMultiJittered{1});
-  show(dir, "pmj", patterns::PMJ{1});
-  show(dir, "pmj02", patterns::PMJ02{1});
+  show(dir, "pmj", patterns::Pmj<2>{1});
+  show(dir, "pmj02", patterns::Pmj02<2>{1});
   show(dir, "poisson_disk", patterns::PoissonDisk<2>{1});
   show(dir, "best_candidate", patterns::BestCandidate<2>{1});
   std::printf("wrote %s/<sampler>_<N>_{points.png,points.csv,power.png,radial.csv}\n", dir.c_str());

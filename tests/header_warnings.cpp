@@ -148,7 +148,7 @@ void analyses(const Generator& generator, const F& f) {
                                                        sweep_family("family", [&f](std::uint64_t) { return f; })};
   (void)run_sweep(samplers, integrands, {16}, 0, 2);
   (void)patterns::cranley_patterson(p, Point<Dim>(Point<Dim>::Constant(0.5)));
-  (void)patterns::product(p, patterns::regular<1>(4));
+  (void)patterns::product(p, patterns::regular_grid<1>(4));
 }
 
 template <class Sampler>
@@ -176,10 +176,10 @@ void sampler(const Sampler& s) {
   analyses<2>(patterns::Sobol<2>{1}, power_law<2>(2.5, 4, 1));
   analyses<3>(patterns::LatinHypercube<3>{1}, power_law<3>(3.5, 2, 1));
   analyses<1>(patterns::GaussLegendre{}, sampled<1>(f1, 4));
-  analyses<2>(patterns::PMJ02{1}, sampled<2>([](const Point<2>& x) { return x[0] * x[1]; }, 4));
+  analyses<2>(patterns::Pmj02<2>{1}, sampled<2>([](const Point<2>& x) { return x[0] * x[1]; }, 4));
   analyses<2>(patterns::MultiJittered{1}, Disk(Point<2>(0.5, 0.5), 0.25));
   analyses<2>(patterns::CorrelatedMultiJittered{1}, RandomHalfPlane{1}(0));
-  analyses<2>(patterns::PMJ{1}, RandomBilinearRamp{1}(0));
+  analyses<2>(patterns::Pmj<2>{1}, RandomBilinearRamp{1}(0));
   analyses<2>(patterns::FibonacciLattice{}, RandomGaussian{1}(0));
   analyses<2>(patterns::PoissonDisk<2>{1}, RandomDisk{1}(0));
   const patterns::Importance<patterns::LinearDensity> importance{patterns::LinearDensity(0.5)};
@@ -190,8 +190,8 @@ void sampler(const Sampler& s) {
   sampler(samplers::Pmj02Sampler(1));
   sampler(samplers::HaltonSampler(1));
   sampler(samplers::LatticeSampler(1));
-  sampler(samplers::IndependentSampler(1));
-  sampler(samplers::StratifiedSampler(4, 1));
+  sampler(samplers::PoissonSampler(1));
+  sampler(samplers::JitteredSampler(4, 1));
   sampler(samplers::ZOrder<samplers::SobolSampler>(samplers::SobolSampler(1), 16));
 
 #if __has_include(<nlohmann/json.hpp>)

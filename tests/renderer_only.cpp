@@ -54,7 +54,7 @@ int main() {
   using namespace freqmc::samplers;
   int bad = out_of_range(SobolSampler(1), "SobolSampler") + out_of_range(Pmj02Sampler(1, Decorrelation::scramble, 8), "Pmj02Sampler") +
             out_of_range(HaltonSampler(1), "HaltonSampler") + out_of_range(LatticeSampler(1), "LatticeSampler") +
-            out_of_range(StratifiedSampler(4, 1), "StratifiedSampler") + out_of_range(IndependentSampler(1), "IndependentSampler") +
+            out_of_range(JitteredSampler(4, 1), "JitteredSampler") + out_of_range(PoissonSampler(1), "PoissonSampler") +
             out_of_range(ZOrder<SobolSampler>(SobolSampler(1), 16), "ZOrder");
   std::printf("%s\n", bad == 0 ? "every value in [0, 1)" : "values out of range");
   return bad == 0 ? 0 : 1;

@@ -32,7 +32,7 @@ struct NamedPattern {
 std::vector<NamedPattern<1>> patterns_1d() {
   const patterns::LinearDensity ramp(0.6);
   using IS = patterns::Importance<patterns::LinearDensity, patterns::Jittered<1>>;
-  return {{"regular", patterns::regular<1>(32)},
+  return {{"regular", patterns::regular_grid<1>(32)},
           {"regular + Cranley–Patterson", patterns::CranleyPatterson<patterns::Regular<1>>{{}, 3}(32, 0)},
           {"Poisson", patterns::Poisson<1>{1}(32, 0)},
           {"jittered", patterns::Jittered<1>{2}(32, 0)},
@@ -47,7 +47,7 @@ std::vector<NamedPattern<2>> patterns_2d() {
   const patterns::LinearDensity ramp(-0.5);
   using IS = patterns::Importance<patterns::LinearDensity>;
   const auto is = IS{ramp, patterns::ImportanceWeights::unnormalized, {5}};
-  return {{"regular", patterns::regular<2>(8)},
+  return {{"regular", patterns::regular_grid<2>(8)},
           {"regular + Cranley–Patterson", patterns::CranleyPatterson<patterns::Regular<2>>{{}, 3}(64, 0)},
           {"Poisson", patterns::Poisson<2>{1}(64, 0)},
           {"jittered", patterns::Jittered<2>{2}(64, 0)},
@@ -151,7 +151,7 @@ TEST_CASE("error = aliasing at DC: smooth families, within a truncation bound th
 TEST_CASE("error = aliasing at DC: the step converges like 1/K, with no bound claimed", "[aliasing][hard]") {
   // Partial sums of a box's Fourier series at a point at distance d from a jump err
   // by at most 2/((2K+1)π sin(πd)) per jump (Dirichlet kernel, integration by parts;
-  // see integrands/step.hpp); weighted over the points this bounds |spectral − measured|
+  // see integrands/box.hpp); weighted over the points this bounds |spectral − measured|
   // for every K: a rigorous 1/K rate. The error really decays that fast and no faster:
   // the slope of its envelope over octaves K0 = 512 … 16384 (past the transient of the
   // nearest point, K ≫ 1/d) lies within 1 ± 0.25 (measured: 0.84 to 0.94; the max over
@@ -189,7 +189,7 @@ TEST_CASE("a point on a jump: the spectral sum converges to the midpoint value",
   // point at 0, a jump of Box(33/64, 1) (f(0) = 0); its other jump, 33/64, is off the
   // grid. The spectral error therefore tends to measured + w·(½ − 0), w = 1/16, and
   // away from that limit by at most the Dirichlet bound of the off-jump distances.
-  const auto grid = patterns::regular<1>(16);
+  const auto grid = patterns::regular_grid<1>(16);
   const double a = 33.0 / 64.0;
   const integrands::Box h(a, 1.0);
   const std::int64_t K = 1 << 14;
@@ -274,7 +274,7 @@ TEST_CASE("the revised sampling theorem: a regular grid of N is exact below freq
   // at k = N every point x_i = (i + o)/N sees cos(2π(i + o) + φ) = cos(2π o + φ): the bias.
   for (std::size_t N : {16u, 15u}) {
     for (double offset : {0.0, 0.37}) {
-      const auto grid = patterns::regular<1>(N, offset);
+      const auto grid = patterns::regular_grid<1>(N, offset);
       const auto n = static_cast<std::int64_t>(N);
       for (std::int64_t k = 1; k < n; ++k) {
         const integrands::TrigonometricPolynomial<1> f(0.0, {{{k}, std::polar(0.5, 0.3)}});  // cos(2πkx + 0.3)
@@ -291,7 +291,7 @@ TEST_CASE("the revised sampling theorem: a regular grid of N is exact below freq
     }
   }
   // In 2-D: an n×n grid is exact for every trigonometric polynomial of band < n.
-  const auto grid = patterns::regular<2>(9);
+  const auto grid = patterns::regular_grid<2>(9);
   CHECK(std::abs(integration_error(grid, integrands::TrigonometricPolynomial<2>::random(8, 1, 0.5))) <= kTolerance);
   CHECK(std::abs(integration_error(grid, integrands::TrigonometricPolynomial<2>::random(9, 1, 0.5))) > 1e-4);
 }
@@ -329,7 +329,7 @@ TEST_CASE("Simpson loses to the trapezoid rule on smooth periodic integrands", "
   // about −(2/3) Re f̂(n/2) while the trapezoid rule's is 2 Re f̂(n), exponentially less.
   const auto f = integrands::Gaussian<1>::isotropic(Point<1>(0.31), 0.06);
   for (std::size_t n : {12u, 16u, 24u, 32u}) {
-    const double trapezoid = integration_error(patterns::regular<1>(n), f);
+    const double trapezoid = integration_error(patterns::regular_grid<1>(n), f);
     const double simpson = integration_error(patterns::simpson(n), f);
     INFO("n = " << n << ": trapezoid " << trapezoid << ", Simpson " << simpson);
     CHECK(std::abs(trapezoid) * 100 < std::abs(simpson));

@@ -113,10 +113,10 @@ TEST_CASE("every sampler gives the recorded bits at fixed seeds", "[digests]") {
   check_sampler("Sobol none shared", BasicSobolSampler<patterns::SobolRandomization::none>(0, Decorrelation::shared),
                 1024);
   check_decorrelations<Pmj02Sampler>("Pmj02Sampler", 1024);
-  check_decorrelations<IndependentSampler>("IndependentSampler", 1024);
+  check_decorrelations<PoissonSampler>("PoissonSampler", 1024);
   for (const auto d : {Decorrelation::shared, Decorrelation::scramble, Decorrelation::shift}) {
     const std::string suffix = d == Decorrelation::shared ? " shared" : d == Decorrelation::scramble ? " scramble" : " shift";
-    check_sampler("StratifiedSampler 32" + suffix, StratifiedSampler(32, 12345, d), 1024);
+    check_sampler("JitteredSampler 32" + suffix, JitteredSampler(32, 12345, d), 1024);
     check_sampler("HaltonSampler owen" + suffix, HaltonSampler(12345, d), 1024);
     check_sampler("HaltonSampler permutation" + suffix,
                   HaltonSampler(12345, d, HaltonSampler::Randomization::permutation), 1024);
@@ -136,8 +136,8 @@ TEST_CASE("every stochastic generator gives the recorded bits at fixed seeds", "
   check_generator("LatinHypercube<2>", LatinHypercube<2>{12345}, 4096);
   check_generator("MultiJittered", MultiJittered{12345}, 4096);
   check_generator("CorrelatedMultiJittered", CorrelatedMultiJittered{12345}, 4096);
-  check_generator("PMJ", PMJ{12345}, 4096);
-  check_generator("PMJ02", PMJ02{12345}, 4096);
+  check_generator("PMJ", Pmj<2>{12345}, 4096);
+  check_generator("PMJ02", Pmj02<2>{12345}, 4096);
   check_generator("Sobol<2> owen_fast", Sobol<2>{12345}, 4096);
   check_generator("Sobol<4> owen", Sobol<4>{12345, SobolRandomization::owen}, 2048);
   check_generator("Sobol<2> digital_shift", Sobol<2>{12345, SobolRandomization::digital_shift}, 4096);

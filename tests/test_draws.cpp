@@ -58,8 +58,8 @@ TEST_CASE("a pair draw is the two values of its dimensions, bit for bit, on ever
     check_draws(Pmj02Sampler(5, d, 10), 1024);
     check_draws(HaltonSampler(5, d), 300);
     check_draws(LatticeSampler(5, d), 300);
-    check_draws(StratifiedSampler(9, 5, d), 81);
-    check_draws(IndependentSampler(5, d), 300);
+    check_draws(JitteredSampler(9, 5, d), 81);
+    check_draws(PoissonSampler(5, d), 300);
   }
   check_draws(BasicSobolSampler<SobolRandomization::none>(), 300);
   check_draws(ZOrder<SobolSampler>(SobolSampler(5), 16, 3), 16);

@@ -296,5 +296,5 @@ TEST_CASE("any callable with a dimension is an integrand", "[callable]") {
   STATIC_REQUIRE(!has_fourier_coefficients_v<decltype(f)>);
   CHECK(f(Point<2>(0.5, 0.5)) == 0.25);
   // The midpoint rule is exact for the bilinear x·y (up to rounding).
-  CHECK(std::abs(integration_error(patterns::regular<2>(64, 0.5), f)) <= 1e-15);
+  CHECK(std::abs(integration_error(patterns::regular_grid<2>(64, 0.5), f)) <= 1e-15);
 }

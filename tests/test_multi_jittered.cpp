@@ -198,14 +198,14 @@ TEST_CASE("PMJ02 prefixes of 2^m points have one point in every elementary inter
   // stratified in all elementary intervals of base 2. Brute force, m = 0 … 16.
   const int top = 16;
   for (std::uint64_t r = 0; r < 3; ++r) {
-    const auto p = patterns::PMJ02{21}(std::size_t{1} << top, r);
+    const auto p = patterns::Pmj02<2>{21}(std::size_t{1} << top, r);
     for (int m = 0; m <= top; ++m) {
       INFO("realization " << r << ", prefix 2^" << m);
       REQUIRE(net_failure(p, 0, m) == "");
     }
   }
   // A non-power-of-two N: its power-of-two prefixes are nets too.
-  const auto q = patterns::PMJ02{21}(3000, 7);
+  const auto q = patterns::Pmj02<2>{21}(3000, 7);
   for (int m = 0; m <= 11; ++m) REQUIRE(net_failure(q, 0, m) == "");
 }
 
@@ -215,7 +215,7 @@ TEST_CASE("every aligned block of 2^m PMJ02 points has one point in every elemen
   // a net (a (0,2)-sequence), checked here by brute force for 2^14 points.
   const int top = 14;
   for (std::uint64_t r = 0; r < 3; ++r) {
-    const auto p = patterns::PMJ02{22}(std::size_t{1} << top, r);
+    const auto p = patterns::Pmj02<2>{22}(std::size_t{1} << top, r);
     for (int m = 0; m < top; ++m)
       for (std::size_t first = 0; first < p.size(); first += std::size_t{1} << m) {
         INFO("realization " << r);
@@ -230,7 +230,7 @@ TEST_CASE("PMJ prefixes are stratified in 1-D and in square or 2-to-1 grids", "[
   // or of both 2^((L+1)/2) × 2^((L−1)/2) grids (L odd).
   const int top = 16;
   for (std::uint64_t r = 0; r < 3; ++r) {
-    const auto p = patterns::PMJ{23}(std::size_t{1} << top, r);
+    const auto p = patterns::Pmj<2>{23}(std::size_t{1} << top, r);
     for (int L = 0; L <= top; ++L) {
       INFO("realization " << r << ", prefix 2^" << L);
       const std::size_t count = std::size_t{1} << L;
@@ -255,7 +255,7 @@ TEST_CASE("PMJ prefixes are stratified in 1-D and in square or 2-to-1 grids", "[
 TEST_CASE("PMJ and PMJ02 are progressive and reproducible bit for bit", "[pmj][pmj02]") {
   for (int variant = 0; variant < 2; ++variant) {
     const auto gen = [&](std::uint64_t seed, std::size_t N, std::uint64_t r) {
-      return variant == 0 ? patterns::PMJ{seed}(N, r) : patterns::PMJ02{seed}(N, r);
+      return variant == 0 ? patterns::Pmj<2>{seed}(N, r) : patterns::Pmj02<2>{seed}(N, r);
     };
     INFO((variant == 0 ? "PMJ" : "PMJ02"));
     const auto full = gen(9, 5000, 3);
@@ -273,7 +273,7 @@ TEST_CASE("PMJ and PMJ02 are progressive and reproducible bit for bit", "[pmj][p
   }
   // The shared table is the generator's sequence.
   const detail::Pmj02Table table = detail::pmj02_table(9, 3, 12);
-  const auto p = patterns::PMJ02{9}(4096, 3);
+  const auto p = patterns::Pmj02<2>{9}(4096, 3);
   REQUIRE(table.x.size() == 4096);
   REQUIRE(table.y.size() == 4096);
   for (std::size_t i = 0; i < 4096; ++i) {
@@ -283,8 +283,8 @@ TEST_CASE("PMJ and PMJ02 are progressive and reproducible bit for bit", "[pmj][p
   CHECK(detail::pmj02_table(9, 3, 0).x.size() == 1);
   CHECK_THROWS_AS(detail::pmj02_table(9, 3, -1), freqmc::invalid_argument);
   CHECK_THROWS_AS(detail::pmj02_table(9, 3, 33), freqmc::invalid_argument);
-  CHECK_THROWS_AS(patterns::PMJ02{}(0), freqmc::invalid_argument);
-  CHECK_THROWS_AS(patterns::PMJ{}(0), freqmc::invalid_argument);
+  CHECK_THROWS_AS(patterns::Pmj02<2>{}(0), freqmc::invalid_argument);
+  CHECK_THROWS_AS(patterns::Pmj<2>{}(0), freqmc::invalid_argument);
 }
 
 TEST_CASE("multi-jittered generators are reproducible and realizations differ", "[multi_jittered]") {
@@ -361,10 +361,10 @@ TEST_CASE("multi-jittered estimates are unbiased with variance far below indepen
   check("MJ", 240, 0.1, patterns::MultiJittered{102});
   check("CMJ", 256, jitter_ratio, patterns::CorrelatedMultiJittered{103});
   check("CMJ", 240, 0.1, patterns::CorrelatedMultiJittered{104});
-  check("PMJ", 256, jitter_ratio, patterns::PMJ{105});
-  check("PMJ", 200, 0.1, patterns::PMJ{106});
-  check("PMJ02", 256, jitter_ratio, patterns::PMJ02{107});
-  check("PMJ02", 200, 0.1, patterns::PMJ02{108});
+  check("PMJ", 256, jitter_ratio, patterns::Pmj<2>{105});
+  check("PMJ", 200, 0.1, patterns::Pmj<2>{106});
+  check("PMJ02", 256, jitter_ratio, patterns::Pmj02<2>{107});
+  check("PMJ02", 200, 0.1, patterns::Pmj02<2>{108});
 }
 
 TEST_CASE("PMJ02 has a low-frequency zone far below white noise", "[pmj02][spectrum]") {
@@ -380,7 +380,7 @@ TEST_CASE("PMJ02 has a low-frequency zone far below white noise", "[pmj02][spect
   std::vector<RunningMoments> power(grid.size());
   RunningMoments zone;
   for (std::size_t r = 0; r < R; ++r) {
-    const Spectrum<2> s = direct_spectrum(patterns::PMJ02{31}(N, r), grid);
+    const Spectrum<2> s = direct_spectrum(patterns::Pmj02<2>{31}(N, r), grid);
     double average = 0;
     for (std::size_t f = 0; f < grid.size(); ++f) {
       const double p = double(N) * std::norm(s[f]);

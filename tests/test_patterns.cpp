@@ -57,7 +57,7 @@ TEST_CASE("a regular grid's spectrum is a Dirac comb", "[regular]") {
   // with the evaluator's own.
   for (std::size_t n : {7u, 16u}) {
     for (double offset : {0.0, 0.5, 0.3}) {
-      const auto p = patterns::regular<2>(n, offset);
+      const auto p = patterns::regular_grid<2>(n, offset);
       const std::int64_t K = 3 * static_cast<std::int64_t>(n);
       const Spectrum<2> s = direct_spectrum(p, FrequencyGrid<2>(K));
       const double tolerance = kTolerance + 2.0 * M_PI * 2.0 * K * 0x1.0p-53;
@@ -72,10 +72,10 @@ TEST_CASE("a regular grid's spectrum is a Dirac comb", "[regular]") {
       }
     }
   }
-  CHECK_THROWS_AS(patterns::regular<1>(0), freqmc::invalid_argument);
-  CHECK_THROWS_AS(patterns::regular<1>(4, 1.0), freqmc::invalid_argument);
+  CHECK_THROWS_AS(patterns::regular_grid<1>(0), freqmc::invalid_argument);
+  CHECK_THROWS_AS(patterns::regular_grid<1>(4, 1.0), freqmc::invalid_argument);
   CHECK_THROWS_AS(patterns::Regular<2>{}(15, 0), freqmc::invalid_argument);
-  CHECK_THROWS_WITH(patterns::regular<3>(std::size_t{1} << 22), Catch::Matchers::Contains("too large"));
+  CHECK_THROWS_WITH(patterns::regular_grid<3>(std::size_t{1} << 22), Catch::Matchers::Contains("too large"));
 }
 
 TEST_CASE("Poisson sampling has a flat expected power spectrum, E|Ŝ(k)|² = 1/N", "[poisson][statistics]") {
@@ -366,4 +366,33 @@ TEST_CASE("a product pattern's spectrum is the product of the spectra", "[produc
     const auto expected = oracle::spectrum<1>(a, Frequency<1>{k[0]}) * oracle::spectrum<1>(b, Frequency<1>{k[1]});
     CHECK(std::abs(oracle::spectrum<2>(p, k) - expected) <= 1e-15);
   }
+}
+
+TEST_CASE("generators are built by name: each with_ call changes one setting", "[patterns][construction]") {
+  // The named form against the positional aggregate it stands for, point for point.
+  using patterns::SobolRandomization;
+  const auto named = patterns::Sobol<2>{}.with_seed(7).with_randomization(SobolRandomization::owen).from_dimension(2);
+  const patterns::Sobol<2> positional{7, SobolRandomization::owen, 2};
+  CHECK(named(256, 3).points() == positional(256, 3).points());
+  CHECK(named.with_seed(8)(256, 3).points() != named(256, 3).points());  // a copy changed, not a no-op
+  CHECK(named.seed == 7);                                                // the original untouched
+  const auto halton = patterns::Halton<3>{}.with_seed(5).with_randomization(patterns::HaltonRandomization::permutation).from_dimension(4);
+  CHECK(halton(100, 1).points() == patterns::Halton<3>{5, patterns::HaltonRandomization::permutation, 4}(100, 1).points());
+  const auto lattice = patterns::LatticeSequence<2>{}.with_seed(3).with_random_shift(true).from_dimension(6);
+  CHECK(lattice(64, 2).points() == patterns::LatticeSequence<2>{3, true, 6}(64, 2).points());
+  const auto korobov = patterns::Korobov<2>{}.with_seed(3).with_random_shift(true).with_multiplier(5);
+  CHECK(korobov(64, 2).points() == patterns::Korobov<2>{3, true, 5}(64, 2).points());
+  CHECK(patterns::RankOneLattice<2>{}.with_seed(2).with_random_shift(true)(89, 1).points() ==
+        patterns::RankOneLattice<2>{2, true}(89, 1).points());
+  CHECK(patterns::FibonacciLattice{}.with_seed(2).with_random_shift(true)(89, 1).points() ==
+        patterns::FibonacciLattice{2, true}(89, 1).points());
+  CHECK(patterns::MultiJittered{}.with_seed(4).with_columns(8)(64, 0).points() == patterns::MultiJittered{4, 8}(64, 0).points());
+  CHECK(patterns::CorrelatedMultiJittered{}.with_seed(4).with_columns(8)(64, 0).points() ==
+        patterns::CorrelatedMultiJittered{4, 8}(64, 0).points());
+  const auto disk = patterns::PoissonDisk<2>::with_radius(0.05).with_seed(1).with_candidates(20);
+  CHECK(disk.seed == 1);
+  CHECK(disk.radius == 0.05);
+  CHECK(disk.candidates == 20);
+  const auto best = patterns::BestCandidate<2>{}.with_seed(6).with_candidates_per_point(4);
+  CHECK(best(50, 0).points() == patterns::BestCandidate<2>{6, 4}(50, 0).points());
 }

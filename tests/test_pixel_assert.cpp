@@ -28,8 +28,8 @@ TEST_CASE("out-of-range queries reach FREQMC_ASSERT, in-range ones do not", "[as
   CHECK_NOTHROW(LatticeSampler().value(p, 0, 3599));
   CHECK_THROWS_AS(Pmj02Sampler(0, Decorrelation::scramble, 4).value(p, 16, 0), assertion_failed);
   CHECK_NOTHROW(Pmj02Sampler(0, Decorrelation::scramble, 4).value(p, 15, 0));
-  CHECK_THROWS_AS(StratifiedSampler(3).value(p, 9, 0), assertion_failed);
-  CHECK_NOTHROW(StratifiedSampler(3).value(p, 8, 7));
+  CHECK_THROWS_AS(JitteredSampler(3).value(p, 9, 0), assertion_failed);
+  CHECK_NOTHROW(JitteredSampler(3).value(p, 8, 7));
   const ZOrder<SobolSampler> z(SobolSampler(), 4);
   CHECK_THROWS_AS(z.value(p, 4, 0), assertion_failed);
   CHECK_NOTHROW(z.value(p, 3, 0));

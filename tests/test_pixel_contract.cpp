@@ -94,8 +94,8 @@ TEST_CASE("every sampler keeps the PixelSampler contract, with a noexcept value(
   STATIC_REQUIRE(is_pixel_sampler_v<BasicSobolSampler<SobolRandomization::owen>>);
   STATIC_REQUIRE(is_pixel_sampler_v<BasicSobolSampler<SobolRandomization::none>>);
   STATIC_REQUIRE(is_pixel_sampler_v<Pmj02Sampler>);
-  STATIC_REQUIRE(is_pixel_sampler_v<IndependentSampler>);
-  STATIC_REQUIRE(is_pixel_sampler_v<StratifiedSampler>);
+  STATIC_REQUIRE(is_pixel_sampler_v<PoissonSampler>);
+  STATIC_REQUIRE(is_pixel_sampler_v<JitteredSampler>);
   STATIC_REQUIRE(is_pixel_sampler_v<HaltonSampler>);
   STATIC_REQUIRE(is_pixel_sampler_v<LatticeSampler>);
   STATIC_REQUIRE(is_pixel_sampler_v<ZOrder<SobolSampler>>);
@@ -107,15 +107,15 @@ TEST_CASE("every sampler keeps the PixelSampler contract, with a noexcept value(
   STATIC_REQUIRE(noexcept(std::declval<const Pmj02Sampler&>().value(p, 0, 0)));
   STATIC_REQUIRE(noexcept(std::declval<const HaltonSampler&>().value(p, 0, 0)));
   STATIC_REQUIRE(noexcept(std::declval<const LatticeSampler&>().value(p, 0, 0)));
-  STATIC_REQUIRE(noexcept(std::declval<const StratifiedSampler&>().value(p, 0, 0)));
-  STATIC_REQUIRE(noexcept(std::declval<const IndependentSampler&>().value(p, 0, 0)));
+  STATIC_REQUIRE(noexcept(std::declval<const JitteredSampler&>().value(p, 0, 0)));
+  STATIC_REQUIRE(noexcept(std::declval<const PoissonSampler&>().value(p, 0, 0)));
   // What each says it holds.
   CHECK(SobolSampler().samples_per_pixel() == (std::uint64_t{1} << 32));
   CHECK(BasicSobolSampler<SobolRandomization::none>().dimensions() == 1024);
   CHECK(Pmj02Sampler(0, Decorrelation::scramble, 10).samples_per_pixel() == 1024);
   CHECK(Pmj02Sampler(0, Decorrelation::scramble, 10).index_bits() == 10);
-  CHECK(StratifiedSampler(5).samples_per_pixel() == 25);
-  CHECK(StratifiedSampler(5).index_bits() == 5);  // 16 < 25 ≤ 32
+  CHECK(JitteredSampler(5).samples_per_pixel() == 25);
+  CHECK(JitteredSampler(5).index_bits() == 5);  // 16 < 25 ≤ 32
   CHECK(HaltonSampler().dimensions() == 1024);
   CHECK(LatticeSampler().dimensions() == 3600);
   const ZOrder<SobolSampler> z(SobolSampler(3), 16, 7);
@@ -136,8 +136,8 @@ TEST_CASE("a pixel's pattern is the sampler's value() calls, bit for bit, any di
     check(SobolSampler(7, d), 100, 3);
     check(BasicSobolSampler<SobolRandomization::owen>(7, d), 64, 0);
     check(Pmj02Sampler(7, d, 8), 200, 50);
-    check(IndependentSampler(7, d), 100, 1000);
-    check(StratifiedSampler(6, 7, d), 30, 6);
+    check(PoissonSampler(7, d), 100, 1000);
+    check(JitteredSampler(6, 7, d), 30, 6);
     check(HaltonSampler(7, d), 100, 0);
     check(LatticeSampler(7, d), 100, 0);
   }
@@ -165,7 +165,7 @@ TEST_CASE("pattern generators are the samplers' pixels under the one seeding fun
       CHECK(same_patterns<3>(patterns::Halton<3>{11, R, 4}(200, r), pixel_pattern<3>(halton, p, 200, 4u)));
     }
     CHECK(same_patterns<3>(patterns::LatticeSequence<3>{11, true, 2}(200, r), pixel_pattern<3>(LatticeSampler(11), p, 200, 2u)));
-    CHECK(same_patterns<3>(patterns::Poisson<3>{11}(200, r), pixel_pattern<3>(IndependentSampler(11), p, 200)));
+    CHECK(same_patterns<3>(patterns::Poisson<3>{11}(200, r), pixel_pattern<3>(PoissonSampler(11), p, 200)));
   }
   // The shuffle maps the first 2^m indices onto an aligned block of 2^m, so the
   // pattern's first 1024 points are still a (0, 10, 2)-net: one point in every
@@ -191,7 +191,7 @@ TEST_CASE("a sampler is a pattern generator of its pixels: analyses take it dire
   // 1/√400 = 0.05: a band of 5 standard errors (α ≈ 6·10⁻⁷ per frequency, 10⁻⁴ over
   // the 168 frequencies) holds every k ≠ 0.
   const FrequencyGrid<2> grid(6);
-  for (const auto& e : {expected_power(pixel_patterns<2>(IndependentSampler(5)), 64, grid, 0, 400),
+  for (const auto& e : {expected_power(pixel_patterns<2>(PoissonSampler(5)), 64, grid, 0, 400),
                         expected_power(pixel_patterns<2>(ForeignAdaptor{}), 64, grid, 0, 400)}) {
     double worst = 0.0;
     for (std::size_t f = 0; f < grid.size(); ++f) {
@@ -212,10 +212,10 @@ TEST_CASE("a sampler is a pattern generator of its pixels: analyses take it dire
 TEST_CASE("the bridge refuses what a sampler cannot give", "[bridge]") {
   const Pixel p = Pixel::at(0, 0);
   CHECK_THROWS_WITH(pixel_pattern<2>(SobolSampler(), p, 0), Catch::Contains("N > 0"));
-  CHECK_THROWS_WITH(pixel_pattern<2>(StratifiedSampler(4), p, 17), Catch::Contains("16 samples per pixel"));
-  CHECK_THROWS_WITH(pixel_pattern<2>(StratifiedSampler(4), p, 10, consecutive_dimensions<2>(), 7),
+  CHECK_THROWS_WITH(pixel_pattern<2>(JitteredSampler(4), p, 17), Catch::Contains("16 samples per pixel"));
+  CHECK_THROWS_WITH(pixel_pattern<2>(JitteredSampler(4), p, 10, consecutive_dimensions<2>(), 7),
                     Catch::Contains("samples 7 … 16"));
   CHECK_THROWS_WITH(pixel_pattern<2>(HaltonSampler(), p, 10, 1023u), Catch::Contains("dimension 1024"));
   CHECK_THROWS_WITH(pixel_pattern<1>(LatticeSampler(), p, 10, Dimensions<1>{5000}), Catch::Contains("3600 dimensions"));
-  CHECK_NOTHROW(pixel_pattern<2>(StratifiedSampler(4), p, 16));
+  CHECK_NOTHROW(pixel_pattern<2>(JitteredSampler(4), p, 16));
 }

@@ -80,8 +80,8 @@ double neighbour_correlation(const Sampler& s, const F& f, std::uint32_t spp, Ru
 TEST_CASE("samplers are small trivially copyable objects", "[samplers]") {
   STATIC_REQUIRE(std::is_trivially_copyable_v<SobolSampler>);
   STATIC_REQUIRE(std::is_trivially_copyable_v<SobolSampler::PixelSequence>);
-  STATIC_REQUIRE(std::is_trivially_copyable_v<IndependentSampler>);
-  STATIC_REQUIRE(std::is_trivially_copyable_v<StratifiedSampler>);
+  STATIC_REQUIRE(std::is_trivially_copyable_v<PoissonSampler>);
+  STATIC_REQUIRE(std::is_trivially_copyable_v<JitteredSampler>);
   STATIC_REQUIRE(std::is_trivially_copyable_v<ZOrder<SobolSampler>>);
   STATIC_REQUIRE(std::is_trivially_copyable_v<Pmj02Sampler>);
   STATIC_REQUIRE(std::is_trivially_copyable_v<HaltonSampler>);
@@ -91,7 +91,7 @@ TEST_CASE("samplers are small trivially copyable objects", "[samplers]") {
   STATIC_REQUIRE(sizeof(Pmj02Sampler) <= 32);
   STATIC_REQUIRE(sizeof(SobolSampler) <= 24);
   STATIC_REQUIRE(sizeof(ZOrder<SobolSampler>) <= 40);
-  STATIC_REQUIRE(sizeof(StratifiedSampler) <= 32);
+  STATIC_REQUIRE(sizeof(JitteredSampler) <= 32);
 }
 
 TEST_CASE("every pair of a Sobol pixel is a (0 2)-sequence: its aligned blocks are nets", "[samplers][sobol][structure]") {
@@ -210,8 +210,8 @@ TEST_CASE("Halton pixels stratify in their bases and lattice pixels are shifted 
 
 TEST_CASE("values depend on nothing but pixel index and dimension", "[samplers][determinism]") {
   const SobolSampler sobol(21);
-  const StratifiedSampler strata(8, 21);
-  const IndependentSampler independent(21);
+  const JitteredSampler strata(8, 21);
+  const PoissonSampler independent(21);
   const ZOrder<SobolSampler> z(sobol, 64);
   const Pmj02Sampler pmj(21, Decorrelation::scramble, 8);
   const HaltonSampler halton(21);
@@ -248,8 +248,8 @@ TEST_CASE("values depend on nothing but pixel index and dimension", "[samplers][
 
 TEST_CASE("pixel keys do not wrap: far-apart pixels get different samples", "[samplers][determinism]") {
   const SobolSampler sobol(4);
-  const StratifiedSampler strata(4, 4);
-  const IndependentSampler independent(4);
+  const JitteredSampler strata(4, 4);
+  const PoissonSampler independent(4);
   const std::uint32_t x = 17, y = 23;
   const Pixel base = Pixel::at(x, y);
   for (const Pixel other : {Pixel::at(x + 256, y), Pixel::at(x, y + 256), Pixel::at(x + 65536, y),
@@ -265,7 +265,7 @@ TEST_CASE("pixel keys do not wrap: far-apart pixels get different samples", "[sa
 
 TEST_CASE("stratified samples put one sample per stratum and pairs in unrelated strata", "[samplers][stratified]") {
   for (std::uint32_t n : {1u, 3u, 8u, 13u}) {
-    const StratifiedSampler s(n, 6);
+    const JitteredSampler s(n, 6);
     const Pixel p = Pixel::at(2, 9);
     for (std::uint32_t pair = 0; pair < 3; ++pair) {
       std::set<std::pair<int, int>> cells;
@@ -278,7 +278,7 @@ TEST_CASE("stratified samples put one sample per stratum and pairs in unrelated 
   // Pairs 0 and 1 of sample i share a stratum with probability 1/n² = 1/64 if their
   // permutations are independent: over 256 pixels × 64 samples, 256 matches expected,
   // σ ≈ 15.9; 4σ bounds (α ≈ 6e-5). The same permutation for both would give 16384.
-  const StratifiedSampler s(8, 6);
+  const JitteredSampler s(8, 6);
   int same = 0;
   for (std::uint32_t px = 0; px < 256; ++px)
     for (std::uint32_t i = 0; i < 64; ++i) {
@@ -316,9 +316,9 @@ TEST_CASE("shared sequences give neighbouring pixels the same error and decorrel
       {"sobol shared", [&] { return neighbour_correlation(SobolSampler(1, Decorrelation::shared), f, 16); }, true},
       {"sobol scramble", [&] { return neighbour_correlation(SobolSampler(1, Decorrelation::scramble), f, 16); }, false},
       {"sobol shift", [&] { return neighbour_correlation(SobolSampler(1, Decorrelation::shift), f, 16); }, false},
-      {"stratified shared", [&] { return neighbour_correlation(StratifiedSampler(4, 1, Decorrelation::shared), f, 16); }, true},
-      {"stratified scramble", [&] { return neighbour_correlation(StratifiedSampler(4, 1, Decorrelation::scramble), f, 16); }, false},
-      {"stratified shift", [&] { return neighbour_correlation(StratifiedSampler(4, 1, Decorrelation::shift), f, 16); }, false},
+      {"stratified shared", [&] { return neighbour_correlation(JitteredSampler(4, 1, Decorrelation::shared), f, 16); }, true},
+      {"stratified scramble", [&] { return neighbour_correlation(JitteredSampler(4, 1, Decorrelation::scramble), f, 16); }, false},
+      {"stratified shift", [&] { return neighbour_correlation(JitteredSampler(4, 1, Decorrelation::shift), f, 16); }, false},
       {"pmj02 shared", [&] { return neighbour_correlation(Pmj02Sampler(1, Decorrelation::shared, 8), f, 16); }, true},
       {"pmj02 scramble", [&] { return neighbour_correlation(Pmj02Sampler(1, Decorrelation::scramble, 8), f, 16); }, false},
       {"pmj02 shift", [&] { return neighbour_correlation(Pmj02Sampler(1, Decorrelation::shift, 8), f, 16); }, false},
@@ -326,9 +326,9 @@ TEST_CASE("shared sequences give neighbouring pixels the same error and decorrel
       {"halton scramble", [&] { return neighbour_correlation(HaltonSampler(1, Decorrelation::scramble), f, 16); }, false},
       {"lattice shared", [&] { return neighbour_correlation(LatticeSampler(1, Decorrelation::shared), f, 16); }, true},
       {"lattice scramble", [&] { return neighbour_correlation(LatticeSampler(1, Decorrelation::scramble), f, 16); }, false},
-      {"independent shared", [&] { return neighbour_correlation(IndependentSampler(1, Decorrelation::shared), f, 16); }, true},
-      {"independent scramble", [&] { return neighbour_correlation(IndependentSampler(1, Decorrelation::scramble), f, 16); }, false},
-      {"independent shift", [&] { return neighbour_correlation(IndependentSampler(1, Decorrelation::shift), f, 16); }, false},
+      {"independent shared", [&] { return neighbour_correlation(PoissonSampler(1, Decorrelation::shared), f, 16); }, true},
+      {"independent scramble", [&] { return neighbour_correlation(PoissonSampler(1, Decorrelation::scramble), f, 16); }, false},
+      {"independent shift", [&] { return neighbour_correlation(PoissonSampler(1, Decorrelation::shift), f, 16); }, false},
   };
   for (const Case& c : cases) {
     const double rho = c.rho();
@@ -360,14 +360,14 @@ TEST_CASE("every sampler and decorrelation is unbiased", "[samplers][statistics]
   check("sobol scramble", SobolSampler(2, Decorrelation::scramble));
   check("sobol shift", SobolSampler(2, Decorrelation::shift));
   check("sobol exact owen", BasicSobolSampler<patterns::SobolRandomization::owen>(2));
-  check("stratified scramble", StratifiedSampler(4, 2));
-  check("stratified shift", StratifiedSampler(4, 2, Decorrelation::shift));
+  check("stratified scramble", JitteredSampler(4, 2));
+  check("stratified shift", JitteredSampler(4, 2, Decorrelation::shift));
   check("pmj02 scramble", Pmj02Sampler(2));
   check("pmj02 shift", Pmj02Sampler(2, Decorrelation::shift));
   check("halton scramble", HaltonSampler(2));
   check("lattice scramble", LatticeSampler(2));
-  check("independent scramble", IndependentSampler(2));
-  check("independent shift", IndependentSampler(2, Decorrelation::shift));
+  check("independent scramble", PoissonSampler(2));
+  check("independent shift", PoissonSampler(2, Decorrelation::shift));
 }
 
 TEST_CASE("a pixel's Sobol samples have a low-power zone and independent ones do not", "[samplers][spectrum]") {
@@ -389,14 +389,14 @@ TEST_CASE("a pixel's Sobol samples have a low-power zone and independent ones do
     }
     return sum / count;
   };
-  const double sobol = low_power(SobolSampler(12)), independent = low_power(IndependentSampler(12));
+  const double sobol = low_power(SobolSampler(12)), independent = low_power(PoissonSampler(12));
   INFO("mean low-frequency power: sobol " << sobol << ", independent " << independent);
   CHECK(sobol < 0.05);
   CHECK(std::abs(independent - 1) < 4 * 0.03);
 }
 
 TEST_CASE("samplers refuse settings they cannot honour", "[samplers]") {
-  CHECK_THROWS_WITH(StratifiedSampler(0), Catch::Matchers::Contains("strata per axis"));
+  CHECK_THROWS_WITH(JitteredSampler(0), Catch::Matchers::Contains("strata per axis"));
   // Out-of-range queries (sample n² of a stratified sampler, sample spp of a z-order
   // pixel, past a PMJ02 table, past a sequence's dimensions) are value()'s
   // preconditions, FREQMC_ASSERTs: test_pixel_assert.cpp and the sampler battery route

@@ -249,10 +249,10 @@ TEST_CASE("predicted variance matches the measured one for every pattern and fam
   check_variance("Latin hypercube × trigonometric", predicted_variance(LatinHypercubeMoments<2>{16}, trig2, g2),
                  measured_error(patterns::LatinHypercube<2>{11}, 16, trig2, 0, R), z);
   check_variance("regular + shift × Gaussian",
-                 predicted_variance(ShiftedMoments<FixedPatternMoments<2>>{{patterns::regular<2>(3), g2}}, gauss, g2),
+                 predicted_variance(ShiftedMoments<FixedPatternMoments<2>>{{patterns::regular_grid<2>(3), g2}}, gauss, g2),
                  measured_error(patterns::CranleyPatterson<patterns::Regular<2>>{{}, 12}, 9, gauss, 0, R), z);
   check_variance("regular + shift × step (1-D)",
-                 predicted_variance(ShiftedMoments<FixedPatternMoments<1>>{{patterns::regular<1>(8), g1_step}}, step, g1_step),
+                 predicted_variance(ShiftedMoments<FixedPatternMoments<1>>{{patterns::regular_grid<1>(8), g1_step}}, step, g1_step),
                  measured_error(patterns::CranleyPatterson<patterns::Regular<1>>{{}, 13}, 8, step, 0, R), z);
   check_variance("Simpson + shift × step (1-D)",
                  predicted_variance(ShiftedMoments<FixedPatternMoments<1>>{{patterns::simpson(8), g1_step}}, step, g1_step),

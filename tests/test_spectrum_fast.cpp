@@ -248,11 +248,11 @@ TEST_CASE("points on the fine grid's nodes and cell centres spread correctly, ev
   check_nodes_and_centres<3>(4, 3000);
   // The library's own regular grids sit on nodes of fine grids that are multiples of their
   // size: 40³ points with K = 12, through spectrum(), and m² points in 2-D.
-  const auto grid = patterns::regular<3>(40);
+  const auto grid = patterns::regular_grid<3>(40);
   const FrequencyGrid<3> g(12);
   CHECK(relative_error(spectrum(grid, g, 1e-9), direct_spectrum(grid, g), 1.0) <= 1e-9 + detail::kDirectAccuracy);
   for (std::size_t m : {std::size_t{64}, std::size_t{81}, std::size_t{100}}) {
-    const auto regular2 = patterns::regular<2>(m);
+    const auto regular2 = patterns::regular_grid<2>(m);
     const FrequencyGrid<2> g2(static_cast<std::int64_t>(m / 2));
     CHECK(relative_error(spectrum(regular2, g2, 1e-10), direct_spectrum(regular2, g2), 1.0) <=
           1e-10 + detail::kDirectAccuracy);

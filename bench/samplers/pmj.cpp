@@ -39,8 +39,8 @@ void generate_patterns(benchmark::State& state) {
   per_point(state, n);
 }
 
-void BM_PMJ02(benchmark::State& state) { generate_patterns<patterns::PMJ02>(state); }
-void BM_PMJ(benchmark::State& state) { generate_patterns<patterns::PMJ>(state); }
+void BM_PMJ02(benchmark::State& state) { generate_patterns<patterns::Pmj02<2>>(state); }
+void BM_PMJ(benchmark::State& state) { generate_patterns<patterns::Pmj<2>>(state); }
 void BM_CMJ(benchmark::State& state) { generate_patterns<patterns::CorrelatedMultiJittered>(state); }
 void BM_MJ(benchmark::State& state) { generate_patterns<patterns::MultiJittered>(state); }
 

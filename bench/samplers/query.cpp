@@ -22,8 +22,8 @@ void halton_query_permutation(benchmark::State& s) {
   renderer_loop(s, HaltonSampler(7, Decorrelation::scramble, HaltonSampler::Randomization::permutation));
 }
 void lattice_query(benchmark::State& s) { renderer_loop(s, LatticeSampler(7)); }
-void stratified_query(benchmark::State& s) { renderer_loop(s, StratifiedSampler(4, 7)); }
-void independent_query(benchmark::State& s) { renderer_loop(s, IndependentSampler(7)); }
+void stratified_query(benchmark::State& s) { renderer_loop(s, JitteredSampler(4, 7)); }
+void independent_query(benchmark::State& s) { renderer_loop(s, PoissonSampler(7)); }
 void pmj02_pairs(benchmark::State& s) { pair_loop(s, Pmj02Sampler(7)); }
 void pmj02_pair_isolated(benchmark::State& s) { isolated_pairs(s, Pmj02Sampler(7)); }
 BENCHMARK(pmj02_query);

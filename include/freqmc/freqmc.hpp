@@ -39,7 +39,7 @@
 #include "freqmc/integrands/disk.hpp"
 #include "freqmc/integrands/gaussian.hpp"
 #include "freqmc/integrands/separable.hpp"
-#include "freqmc/integrands/step.hpp"
+#include "freqmc/integrands/box.hpp"
 #include "freqmc/integrands/sweep_families.hpp"
 #include "freqmc/integrands/trigonometric.hpp"
 

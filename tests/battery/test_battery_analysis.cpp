@@ -118,7 +118,7 @@ std::string shard1(const std::string& row) { return "freqmc-expected-power 1 0\n
 
 TEST_CASE("battery analysis: estimate, integration_error, integrand_spectrum", "[battery][analysis]") {
   battery::Run run("analysis/estimate");
-  const SamplingPattern<1> grid8 = patterns::regular<1>(8);
+  const SamplingPattern<1> grid8 = patterns::regular_grid<1>(8);
 
   // Integrand values, integrals and coefficients that are not numbers.
   run.refuses("estimate: f is NaN at one point", [&] { Probe f; f.nan_at = 0.5; estimate(grid8, f); },
@@ -198,7 +198,7 @@ TEST_CASE("battery analysis: estimate, integration_error, integrand_spectrum", "
 
 TEST_CASE("battery analysis: aliasing_error and error_contributions", "[battery][analysis]") {
   battery::Run run("analysis/aliasing");
-  const SamplingPattern<1> grid8 = patterns::regular<1>(8);
+  const SamplingPattern<1> grid8 = patterns::regular_grid<1>(8);
   const FrequencyGrid<1> g8(8);
 
   run.refuses("spectra on different grids", [&] {
@@ -314,9 +314,9 @@ TEST_CASE("battery analysis: PowerSpectrum, periodogram, radial_average, write_c
   run.refuses("a power spectrum past memory", [&] { PowerSpectrum<3> big(FrequencyGrid<3>(1 << 20)); }, {"power spectrum"});
   run.refuses("periodogram of weights all zero", [&] { periodogram(points1({0.5, 0.25}, {0.0, -0.0}), FrequencyGrid<1>(2)); },
               {"all zero"});
-  run.refuses("periodogram with a NaN tolerance", [&] { periodogram(patterns::regular<1>(4), FrequencyGrid<1>(2), kNaN); },
+  run.refuses("periodogram with a NaN tolerance", [&] { periodogram(patterns::regular_grid<1>(4), FrequencyGrid<1>(2), kNaN); },
               {"tolerance"});
-  run.refuses("periodogram with a negative tolerance", [&] { periodogram(patterns::regular<1>(4), FrequencyGrid<1>(2), -1.0); },
+  run.refuses("periodogram with a negative tolerance", [&] { periodogram(patterns::regular_grid<1>(4), FrequencyGrid<1>(2), -1.0); },
               {"tolerance"});
   run.refuses("radial_average: width 0", [&] { radial_average(p, 0.0); }, {"width", "0"});
   run.refuses("radial_average: width negative", [&] { radial_average(p, -1.0); }, {"width", "-1"});
@@ -353,7 +353,7 @@ TEST_CASE("battery analysis: PowerSpectrum, periodogram, radial_average, write_c
     return true;
   });
   run.holds("a regular grid of 4: P = 4 on multiples of 4, 0 elsewhere", [&] {
-    const PowerSpectrum<1> q = periodogram(patterns::regular<1>(4), FrequencyGrid<1>(8));
+    const PowerSpectrum<1> q = periodogram(patterns::regular_grid<1>(4), FrequencyGrid<1>(8));
     return close(q.at({4}), 4.0, 1e-14) && close(q.at({-8}), 4.0, 1e-14) && close(q.at({0}), 4.0, 1e-14) &&
            q.at({1}) <= 1e-28 && q.at({6}) <= 1e-28;
   });
@@ -426,7 +426,7 @@ TEST_CASE("battery analysis: ExpectedPower and expected_power", "[battery][analy
   battery::Run run("analysis/expected power");
   const FrequencyGrid<1> g(8);
   // A deterministic generator: the regular grid of 4 (P = 4 on multiples of 4, else 0).
-  const auto regular4 = [](std::size_t, std::uint64_t) { return patterns::regular<1>(4); };
+  const auto regular4 = [](std::size_t, std::uint64_t) { return patterns::regular_grid<1>(4); };
   const ExpectedPower<1> three = expected_power(regular4, 4, g, 0, 3);
 
   run.refuses("an expected power past memory", [&] { ExpectedPower<3> e{FrequencyGrid<3>(1 << 20)}; }, {"expected power"});
@@ -645,10 +645,10 @@ TEST_CASE("battery analysis: second-moment models and predicted_variance", "[bat
   run.refuses("PoissonMoments<2>{0}", [&] { PoissonMoments<2>{0}; }, {"N = 0"});
   run.refuses("ShiftedMoments over zero strata", [&] { (void)ShiftedMoments<JitteredMoments<1>>{{0}}; }, {"strata"});
   run.refuses("FixedPatternMoments: mean outside its grid", [&] {
-    FixedPatternMoments<1>(patterns::regular<1>(4), g4).mean({5});
+    FixedPatternMoments<1>(patterns::regular_grid<1>(4), g4).mean({5});
   }, {"K = 4", "(5)"});
   run.refuses("FixedPatternMoments used with a larger grid", [&] {
-    predicted_variance(FixedPatternMoments<1>(patterns::regular<1>(4), g4), trig(1), FrequencyGrid<1>(6));
+    predicted_variance(FixedPatternMoments<1>(patterns::regular_grid<1>(4), g4), trig(1), FrequencyGrid<1>(6));
   }, {"K = 4", "outside"});
   run.refuses("predicted_variance: squared_norm() NaN", [&] {
     NormedProbe f;
@@ -704,13 +704,13 @@ TEST_CASE("battery analysis: second-moment models and predicted_variance", "[bat
     return close(JitteredMoments<1>{std::int64_t{1} << 62}.covariance({1}, {1}).real(), expected, 1e-14 * expected);
   });
   run.holds("a regular grid of 8, band 3: variance 0, bias 0", [&] {
-    const VariancePrediction v = predicted_variance(FixedPatternMoments<1>(patterns::regular<1>(8), g4), trig(3), g4);
+    const VariancePrediction v = predicted_variance(FixedPatternMoments<1>(patterns::regular_grid<1>(8), g4), trig(3), g4);
     return v.variance == 0.0 && close(v.bias, 0.0, 1e-15);
   });
   run.holds("a shifted regular grid of 8 at frequency 8: Var = 2|c|², bias 0", [&] {
     const FrequencyGrid<1> g8(8);
     const VariancePrediction v =
-        predicted_variance(ShiftedMoments<FixedPatternMoments<1>>{{patterns::regular<1>(8), g8}}, trig(8), g8);
+        predicted_variance(ShiftedMoments<FixedPatternMoments<1>>{{patterns::regular_grid<1>(8), g8}}, trig(8), g8);
     return close(v.variance, 2 * c2, 1e-14) && close(v.bias, 0.0, 1e-15);
   });
   run.holds("K = 0: variance 0 and bias 0 for jitter", [&] {
@@ -727,7 +727,7 @@ TEST_CASE("battery analysis: second-moment models and predicted_variance", "[bat
 
 TEST_CASE("battery analysis: measured_error", "[battery][analysis]") {
   battery::Run run("analysis/measured error");
-  const auto shifted8 = [](std::size_t, std::uint64_t r) { return patterns::regular<1>(8, static_cast<double>(r % 8) / 8.0); };
+  const auto shifted8 = [](std::size_t, std::uint64_t r) { return patterns::regular_grid<1>(8, static_cast<double>(r % 8) / 8.0); };
 
   run.refuses("count = 0", [&] { measured_error(shifted8, 8, trig(1), 0, 0); }, {"measured_error", "count = 0"});
   run.refuses("a wrapping range", [&] { measured_error(shifted8, 8, trig(1), kU64Max, 2); }, {"wrap"});
@@ -760,7 +760,7 @@ TEST_CASE("battery analysis: measured_error", "[battery][analysis]") {
     return measured_error(shifted8, 8, trig(3), 0, 1).standard_error() == kInf;
   });
   run.holds("frequency 8 on unshifted grids: every error is 2 Re c", [&] {
-    const auto fixed = [](std::size_t, std::uint64_t) { return patterns::regular<1>(8); };
+    const auto fixed = [](std::size_t, std::uint64_t) { return patterns::regular_grid<1>(8); };
     const RunningMoments m = measured_error(fixed, 8, trig(8), 0, 4);
     return close(m.mean(), 0.5, 1e-15) && m.variance() <= 1e-30;
   });
@@ -769,7 +769,7 @@ TEST_CASE("battery analysis: measured_error", "[battery][analysis]") {
 
 TEST_CASE("battery analysis: run_sweep", "[battery][analysis][sweeps]") {
   battery::Run run("analysis/run_sweep");
-  const auto regular = [](std::size_t N, std::uint64_t r) { return patterns::regular<1>(N, static_cast<double>(r % 4) / 4.0); };
+  const auto regular = [](std::size_t N, std::uint64_t r) { return patterns::regular_grid<1>(N, static_cast<double>(r % 4) / 4.0); };
   const std::vector<SweepSampler<1>> samplers = {SweepSampler<1>{"regular", regular}};
   const std::vector<SweepIntegrand<1>> integrands = {sweep_integrand("trig3", trig(3))};
   const std::vector<std::uint64_t> Ns = {8, 16};
@@ -817,7 +817,7 @@ TEST_CASE("battery analysis: run_sweep", "[battery][analysis][sweeps]") {
   }, {"probe", "N = 8", "realization 0", "point 2"});
   run.refuses("the sampler refuses: its name and realization in front", [&] {
     const SweepSampler<1> bad{"bad", [](std::size_t N, std::uint64_t r) {
-      return r == 1 ? points1({1.5}, {1.0}) : patterns::regular<1>(N);  // a coordinate outside [0, 1)
+      return r == 1 ? points1({1.5}, {1.0}) : patterns::regular_grid<1>(N);  // a coordinate outside [0, 1)
     }};
     run_sweep<1>({bad}, integrands, Ns, 0, 3);
   }, {"\"bad\"", "N = 8", "realization 1", "1.5"});
@@ -1167,7 +1167,7 @@ TEST_CASE("battery analysis: sweep JSON", "[battery][analysis][files]") {
            back.cells[2].sampler == "b";
   });
   run.holds("a real sweep round-trips and merges like the original", [&] {
-    const auto regular = [](std::size_t N, std::uint64_t r) { return patterns::regular<1>(N, static_cast<double>(r % 5) / 5.0); };
+    const auto regular = [](std::size_t N, std::uint64_t r) { return patterns::regular_grid<1>(N, static_cast<double>(r % 5) / 5.0); };
     const SweepResult a = run_sweep<1>({SweepSampler<1>{"regular", regular}}, {sweep_integrand("t", trig(9))}, {4, 8}, 0, 3);
     SweepResult back = read_text(written(a));
     const SweepResult b = run_sweep<1>({SweepSampler<1>{"regular", regular}}, {sweep_integrand("t", trig(9))}, {4, 8}, 3, 2);
@@ -1272,7 +1272,7 @@ TEST_CASE("battery analysis: statistics helpers", "[battery][analysis][statistic
 TEST_CASE("battery analysis: sweep predictions", "[battery][analysis][sweeps]") {
   battery::Run run("analysis/sweep prediction");
   const FrequencyGrid<1> g(8);
-  const auto regular4 = [](std::size_t, std::uint64_t) { return patterns::regular<1>(4); };
+  const auto regular4 = [](std::size_t, std::uint64_t) { return patterns::regular_grid<1>(4); };
   const ExpectedPower<1> power = expected_power(regular4, 4, g, 0, 3);
 
   run.refuses("spectral_mse: grids differ", [&] { spectral_mse(power, 4, PowerSpectrum<1>(FrequencyGrid<1>(3))); },

@@ -193,7 +193,7 @@ TEST_CASE("battery patterns: sizes N = 0, N = 1 and past every limit", "[battery
   run.refuses("Jittered N = 0", [] { patterns::Jittered<2>{}(0); }, {"N > 0"});
   run.refuses("LatinHypercube N = 0", [] { patterns::LatinHypercube<2>{}(0); }, {"N = 0"});
   run.refuses("Regular N = 0", [] { patterns::Regular<2>{}(0); }, {"N > 0"});
-  run.refuses("regular n = 0", [] { patterns::regular<2>(0); }, {"n > 0"});
+  run.refuses("regular n = 0", [] { patterns::regular_grid<2>(0); }, {"n > 0"});
   run.refuses("Sobol N = 0", [] { patterns::Sobol<2>{}(0); }, {"N = 0"});
   run.refuses("Halton N = 0", [] { patterns::Halton<2>{}(0); }, {"N = 0"});
   run.refuses("FibonacciLattice N = 0", [] { patterns::FibonacciLattice{}(0); }, {"N = 0"});
@@ -202,8 +202,8 @@ TEST_CASE("battery patterns: sizes N = 0, N = 1 and past every limit", "[battery
   run.refuses("LatticeSequence N = 0", [] { patterns::LatticeSequence<2>{}(0); }, {"N = 0"});
   run.refuses("MultiJittered N = 0", [] { patterns::MultiJittered{}(0); }, {"N > 0"});
   run.refuses("CorrelatedMultiJittered N = 0", [] { patterns::CorrelatedMultiJittered{}(0); }, {"N > 0"});
-  run.refuses("PMJ N = 0", [] { patterns::PMJ{}(0); }, {"N = 0"});
-  run.refuses("PMJ02 N = 0", [] { patterns::PMJ02{}(0); }, {"N = 0"});
+  run.refuses("PMJ N = 0", [] { patterns::Pmj<2>{}(0); }, {"N = 0"});
+  run.refuses("PMJ02 N = 0", [] { patterns::Pmj02<2>{}(0); }, {"N = 0"});
   run.refuses("PoissonDisk N = 0", [] { patterns::PoissonDisk<2>{}(0); }, {"N = 0"});
   run.refuses("BestCandidate N = 0", [] { patterns::BestCandidate<2>{}(0); }, {"N = 0"});
   run.refuses("Simpson N = 0", [] { patterns::Simpson{}(0); }, {"n = 0"});
@@ -219,7 +219,7 @@ TEST_CASE("battery patterns: sizes N = 0, N = 1 and past every limit", "[battery
   run.holds("Jittered N = 1", [&] { return single(patterns::Jittered<3>{}(1)); });
   run.holds("LatinHypercube N = 1", [&] { return single(patterns::LatinHypercube<3>{}(1)); });
   run.holds("regular n = 1 sits at the offset", [&] {
-    const auto p = patterns::regular<2>(1, 0.25);
+    const auto p = patterns::regular_grid<2>(1, 0.25);
     return single(p) && p.coordinate(0, 0) == 0.25 && p.coordinate(1, 0) == 0.25;
   });
   run.holds("Sobol none N = 1 is the origin", [&] {
@@ -233,8 +233,8 @@ TEST_CASE("battery patterns: sizes N = 0, N = 1 and past every limit", "[battery
   run.holds("LatticeSequence N = 1 is the origin", [&] { return origin(patterns::LatticeSequence<4>{}(1)); });
   run.holds("MultiJittered N = 1", [&] { return single(patterns::MultiJittered{}(1)); });
   run.holds("CorrelatedMultiJittered N = 1", [&] { return single(patterns::CorrelatedMultiJittered{}(1)); });
-  run.holds("PMJ N = 1", [&] { return single(patterns::PMJ{}(1)); });
-  run.holds("PMJ02 N = 1", [&] { return single(patterns::PMJ02{}(1)); });
+  run.holds("PMJ N = 1", [&] { return single(patterns::Pmj<2>{}(1)); });
+  run.holds("PMJ02 N = 1", [&] { return single(patterns::Pmj02<2>{}(1)); });
   run.holds("PoissonDisk N = 1", [&] { return single(patterns::PoissonDisk<2>{}(1)); });
   run.holds("PoissonDisk<3> N = 1", [&] { return single(patterns::PoissonDisk<3>{}(1)); });
   run.holds("BestCandidate N = 1", [&] { return single(patterns::BestCandidate<2>{}(1)); });
@@ -275,8 +275,8 @@ TEST_CASE("battery patterns: sizes N = 0, N = 1 and past every limit", "[battery
               {"2^32", "4294967297"});
   run.refuses("MultiJittered of a huge prime-like N (no divisor search)", [] { patterns::MultiJittered{}(kSizeMax); },
               {"2^32"});
-  run.refuses("PMJ past 2^32 points", [] { patterns::PMJ{}((std::size_t{1} << 32) + 1); }, {"2^32"});
-  run.refuses("PMJ02 past 2^32 points", [] { patterns::PMJ02{}(kSizeMax); }, {"2^32"});
+  run.refuses("PMJ past 2^32 points", [] { patterns::Pmj<2>{}((std::size_t{1} << 32) + 1); }, {"2^32"});
+  run.refuses("PMJ02 past 2^32 points", [] { patterns::Pmj02<2>{}(kSizeMax); }, {"2^32"});
   run.refuses("PoissonDisk past 2^28 points (target-N rule)",
               [] { patterns::PoissonDisk<2>{}((std::size_t{1} << 28) + 1); }, {"2^28", "268435457"});
   run.refuses("PoissonDisk<3> past 2^28 points", [] { patterns::PoissonDisk<3>{}(std::size_t{1} << 40); }, {"2^28"});
@@ -287,8 +287,8 @@ TEST_CASE("battery patterns: sizes N = 0, N = 1 and past every limit", "[battery
   run.refuses("GaussLegendre n = 10^6 + 1", [] { patterns::gauss_legendre(1000001); }, {"n = 1000001"});
   run.refuses("GaussLegendre n = SIZE_MAX", [] { patterns::gauss_legendre(kSizeMax); }, {"n = 18446744073709551615"});
   // Past memory: the size overflows, or exceeds any machine's memory.
-  run.refuses("regular<3> of (2^22)^3 points overflows", [] { patterns::regular<3>(std::size_t{1} << 22); }, {"too large"});
-  run.refuses("regular<2> of (2^31)^2 points exceeds memory", [] { patterns::regular<2>(std::size_t{1} << 31); },
+  run.refuses("regular<3> of (2^22)^3 points overflows", [] { patterns::regular_grid<3>(std::size_t{1} << 22); }, {"too large"});
+  run.refuses("regular<2> of (2^31)^2 points exceeds memory", [] { patterns::regular_grid<2>(std::size_t{1} << 31); },
               {"a regular grid"});
   run.refuses("Halton of SIZE_MAX points", [] { patterns::Halton<2>{}(kSizeMax); }, {"a Halton pattern"});
   run.refuses("LatticeSequence of SIZE_MAX points", [] { patterns::LatticeSequence<2>{}(kSizeMax); },
@@ -297,7 +297,7 @@ TEST_CASE("battery patterns: sizes N = 0, N = 1 and past every limit", "[battery
   run.refuses("Sobol<64> of 2^32 points exceeds memory", [] { patterns::Sobol<64>{}(std::size_t{1} << 32); },
               {"a Sobol' pattern"});
   run.refuses("product of 2^20 × 2^20 points exceeds memory", [] {
-    const auto a = patterns::regular<1>(std::size_t{1} << 20);
+    const auto a = patterns::regular_grid<1>(std::size_t{1} << 20);
     patterns::product(a, a);
   }, {"a product of patterns"});
   run.report();
@@ -481,8 +481,8 @@ TEST_CASE("battery patterns: randomizations, seeds and realizations at their ext
       return same && moved;
     };
     const std::string at = r == past ? " realization 2^48" : " realization UINT64_MAX";
-    run.holds("Poisson" + at + " is pixel key r of IndependentSampler",
-              [&] { return is_pixel(patterns::Poisson<2>{}, samplers::IndependentSampler(), 64); });
+    run.holds("Poisson" + at + " is pixel key r of PoissonSampler",
+              [&] { return is_pixel(patterns::Poisson<2>{}, samplers::PoissonSampler(), 64); });
     run.holds("Sobol owen_fast" + at + " is pixel key r of SobolSampler",
               [&] { return is_pixel(patterns::Sobol<2>{}, samplers::SobolSampler(), 64); });
     run.holds("Halton owen" + at + " is pixel key r of HaltonSampler",
@@ -495,7 +495,7 @@ TEST_CASE("battery patterns: randomizations, seeds and realizations at their ext
   run.refuses("LatinHypercube realization UINT64_MAX", [&] { patterns::LatinHypercube<2>{}(4, kU64Max); }, {"realization"});
   run.refuses("Korobov shifted realization 2^48", [&] { patterns::Korobov<2>{0, true}(64, past); }, {"realization"});
   run.refuses("MultiJittered realization 2^48", [&] { patterns::MultiJittered{}(16, past); }, {"realization"});
-  run.refuses("PMJ02 realization 2^48", [&] { patterns::PMJ02{}(16, past); }, {"realization"});
+  run.refuses("PMJ02 realization 2^48", [&] { patterns::Pmj02<2>{}(16, past); }, {"realization"});
   run.refuses("PoissonDisk realization 2^48", [&] { patterns::PoissonDisk<2>{}(16, past); }, {"realization"});
   run.refuses("BestCandidate realization 2^48", [&] { patterns::BestCandidate<2>{}(16, past); }, {"realization"});
   run.refuses("CranleyPatterson realization 2^48", [&] { patterns::CranleyPatterson<patterns::Regular<2>>{}(16, past); },
@@ -513,7 +513,7 @@ TEST_CASE("battery patterns: randomizations, seeds and realizations at their ext
     const patterns::Korobov<2> g{};
     return same(g(89, kU64Max), g(89, 0));
   });
-  run.holds("Regular ignores the realization", [&] { return same(patterns::Regular<2>{}(16, kU64Max), patterns::regular<2>(4)); });
+  run.holds("Regular ignores the realization", [&] { return same(patterns::Regular<2>{}(16, kU64Max), patterns::regular_grid<2>(4)); });
   // Seeds 0 and UINT64_MAX with the last realization: legal, structured, deterministic.
   for (const std::uint64_t seed : {std::uint64_t{0}, kU64Max}) {
     const std::string s = ", seed " + std::to_string(seed);
@@ -530,11 +530,11 @@ TEST_CASE("battery patterns: randomizations, seeds and realizations at their ext
       return in_unit_cube(p) && same(p, patterns::Poisson<2>{seed}(1000, kLastRealization));
     });
     run.holds("PMJ" + s + ": 1-D strata and the 32 × 32 grid", [&] {
-      const auto p = patterns::PMJ{seed}(1024, kLastRealization);
+      const auto p = patterns::Pmj<2>{seed}(1024, kLastRealization);
       return latin(p, 0) && latin(p, 1) && one_per_cell(p, 32);
     });
     run.holds("PMJ02" + s + ": a (0, 10, 2)-net, progressive", [&] {
-      const auto p = patterns::PMJ02{seed}(1024, kLastRealization), q = patterns::PMJ02{seed}(1000, kLastRealization);
+      const auto p = patterns::Pmj02<2>{seed}(1024, kLastRealization), q = patterns::Pmj02<2>{seed}(1000, kLastRealization);
       return is_net(p, 0, 10) && q.points() == p.points().leftCols(1000);
     });
     run.holds("CranleyPatterson<Regular<2>>" + s + ": a shifted grid, spacing kept", [&] {
@@ -558,8 +558,8 @@ TEST_CASE("battery patterns: points exactly on cell boundaries (x = m/n)", "[bat
   // library decides by exact signs. Grid points at m/n and (m + ½)/n for several n.
   battery::Run run("patterns/boundaries");
   for (const std::size_t n : {std::size_t{3}, std::size_t{10}, std::size_t{49}, std::size_t{1000}, std::size_t{999983}}) {
-    run.holds("regular<1>(" + std::to_string(n) + ") point m is the least double ≥ m/n", [n] {
-      const auto p = patterns::regular<1>(n);
+    run.holds("regular_grid<1>(" + std::to_string(n) + ") point m is the least double ≥ m/n", [n] {
+      const auto p = patterns::regular_grid<1>(n);
       for (std::size_t m = 0; m < n; ++m) {
         const double x = p.coordinate(0, m);
         const quad exact = static_cast<quad>(m) / static_cast<quad>(n);
@@ -568,18 +568,18 @@ TEST_CASE("battery patterns: points exactly on cell boundaries (x = m/n)", "[bat
       return true;
     });
   }
-  run.holds("regular<1>(7, offset 1 − 2^-53): each point in its own cell", [] {
-    return one_per_cell(patterns::regular<1>(7, kBelowOne), 7);
+  run.holds("regular_grid<1>(7, offset 1 − 2^-53): each point in its own cell", [] {
+    return one_per_cell(patterns::regular_grid<1>(7, kBelowOne), 7);
   });
-  run.holds("regular<3>(40, offset 1/2): cell centres, one per cell", [] {
-    return one_per_cell(patterns::regular<3>(40, 0.5), 40);
+  run.holds("regular_grid<3>(40, offset 1/2): cell centres, one per cell", [] {
+    return one_per_cell(patterns::regular_grid<3>(40, 0.5), 40);
   });
-  run.holds("regular<2>(3, offset 1 − 2^-53): the last point stays below 1, in its cell", [] {
-    return one_per_cell(patterns::regular<2>(3, kBelowOne), 3);
+  run.holds("regular_grid<2>(3, offset 1 − 2^-53): the last point stays below 1, in its cell", [] {
+    return one_per_cell(patterns::regular_grid<2>(3, kBelowOne), 3);
   });
-  run.refuses("regular offset 1", [] { patterns::regular<2>(4, 1.0); }, {"offset 1"});
-  run.refuses("regular offset −0.25", [] { patterns::regular<2>(4, -0.25); }, {"offset -0.25"});
-  run.refuses("regular offset NaN", [] { patterns::regular<2>(4, kNaN); }, {"offset nan"});
+  run.refuses("regular offset 1", [] { patterns::regular_grid<2>(4, 1.0); }, {"offset 1"});
+  run.refuses("regular offset −0.25", [] { patterns::regular_grid<2>(4, -0.25); }, {"offset -0.25"});
+  run.refuses("regular offset NaN", [] { patterns::regular_grid<2>(4, kNaN); }, {"offset nan"});
   // Densities at their bins' edges fl(b/m): the bin's own value.
   for (const std::size_t m : {std::size_t{3}, std::size_t{10}, std::size_t{49}}) {
     run.holds("PiecewiseConstantDensity of " + std::to_string(m) + " bins at each edge fl(b/m)", [m] {
@@ -679,7 +679,7 @@ TEST_CASE("battery patterns: importance densities that are not densities", "[bat
 
 TEST_CASE("battery patterns: shifts and products", "[battery]") {
   battery::Run run("patterns/shifts");
-  const auto base = patterns::regular<2>(4);
+  const auto base = patterns::regular_grid<2>(4);
   const auto shift = [](double a, double b) { return Point<2>(a, b); };
   run.refuses("shift component 1", [&] { patterns::cranley_patterson(base, shift(1.0, 0.0)); }, {"component 0", "is 1"});
   run.refuses("shift component −1e-300", [&] { patterns::cranley_patterson(base, shift(0.0, -1e-300)); },
@@ -701,8 +701,8 @@ TEST_CASE("battery patterns: shifts and products", "[battery]") {
     const auto p = patterns::cranley_patterson(g, Point<1>(0.75));
     return p.weights() == g.weights() && in_unit_cube(p);
   });
-  run.holds("product of regular<1>(3) and gauss_legendre(2): all pairs, weights multiply", [] {
-    const auto a = patterns::regular<1>(3), b = patterns::gauss_legendre(2);
+  run.holds("product of regular_grid<1>(3) and gauss_legendre(2): all pairs, weights multiply", [] {
+    const auto a = patterns::regular_grid<1>(3), b = patterns::gauss_legendre(2);
     const auto p = patterns::product(a, b);
     if (p.size() != 6) return false;
     for (std::size_t j = 0; j < 2; ++j)
@@ -715,7 +715,7 @@ TEST_CASE("battery patterns: shifts and products", "[battery]") {
     return mass_is_one(p, 1e-15);
   });
   run.holds("product of one-point patterns", [] {
-    const auto p = patterns::product(patterns::gauss_legendre(1), patterns::regular<2>(1, 0.5));
+    const auto p = patterns::product(patterns::gauss_legendre(1), patterns::regular_grid<2>(1, 0.5));
     return p.size() == 1 && p.weight(0) == 1.0 && p.coordinate(0, 0) == 0.5 && p.coordinate(2, 0) == 0.5;
   });
   run.report();

@@ -123,9 +123,9 @@ TEST_CASE("battery samplers: constructors with settings they cannot honour", "[b
   run.refuses("Pmj02Sampler decorrelation 3", [] { (void)Pmj02Sampler(0, kBadDecorrelation, 4); }, {"decorrelation", "3"});
   run.refuses("HaltonSampler decorrelation 3", [] { (void)HaltonSampler(0, kBadDecorrelation); }, {"decorrelation"});
   run.refuses("LatticeSampler decorrelation 3", [] { (void)LatticeSampler(0, kBadDecorrelation); }, {"decorrelation"});
-  run.refuses("IndependentSampler decorrelation 255", [] { (void)IndependentSampler(0, static_cast<Decorrelation>(255)); },
+  run.refuses("PoissonSampler decorrelation 255", [] { (void)PoissonSampler(0, static_cast<Decorrelation>(255)); },
               {"decorrelation", "255"});
-  run.refuses("StratifiedSampler decorrelation 3", [] { (void)StratifiedSampler(4, 0, kBadDecorrelation); }, {"decorrelation"});
+  run.refuses("JitteredSampler decorrelation 3", [] { (void)JitteredSampler(4, 0, kBadDecorrelation); }, {"decorrelation"});
   // Randomizations that are none, or none of the listed values.
   run.refuses("plain Sobol sampler with scramble", [] { (void)BasicSobolSampler<SR::none>(0, Decorrelation::scramble); },
               {"Decorrelation::shared"});
@@ -140,9 +140,9 @@ TEST_CASE("battery samplers: constructors with settings they cannot honour", "[b
   run.refuses("Pmj02Sampler 2^-1 samples", [] { (void)Pmj02Sampler(0, Decorrelation::scramble, -1); }, {"2^-1"});
   run.refuses("Pmj02Sampler 2^25 samples", [] { (void)Pmj02Sampler(0, Decorrelation::scramble, 25); }, {"2^25"});
   run.refuses("Pmj02Sampler 2^INT_MIN samples", [] { (void)Pmj02Sampler(0, Decorrelation::scramble, INT_MIN); }, {"-2147483648"});
-  run.refuses("StratifiedSampler 0 strata", [] { (void)StratifiedSampler(0); }, {"got 0"});
-  run.refuses("StratifiedSampler 65536 strata (n² past 2^32)", [] { (void)StratifiedSampler(65536); }, {"got 65536"});
-  run.refuses("StratifiedSampler UINT32_MAX strata", [] { (void)StratifiedSampler(kU32Max); }, {"got 4294967295"});
+  run.refuses("JitteredSampler 0 strata", [] { (void)JitteredSampler(0); }, {"got 0"});
+  run.refuses("JitteredSampler 65536 strata (n² past 2^32)", [] { (void)JitteredSampler(65536); }, {"got 65536"});
+  run.refuses("JitteredSampler UINT32_MAX strata", [] { (void)JitteredSampler(kU32Max); }, {"got 4294967295"});
   // Z-order: samples per pixel a power of two, within the sampler's index bits, over scramble.
   run.refuses("ZOrder 0 samples per pixel", [] { (void)ZOrder<SobolSampler>(SobolSampler(), 0); }, {"power of two", "got 0"});
   run.refuses("ZOrder 3 samples per pixel", [] { (void)ZOrder<SobolSampler>(SobolSampler(), 3); }, {"got 3"});
@@ -158,8 +158,8 @@ TEST_CASE("battery samplers: constructors with settings they cannot honour", "[b
   run.refuses("ZOrder over a shifted sampler", [] { (void)ZOrder<Pmj02Sampler>(Pmj02Sampler(0, Decorrelation::shift), 4); },
               {"scramble"});
   // Legal extremes of the constructors.
-  run.holds("StratifiedSampler 1 stratum: one sample per pixel, in [0, 1)", [] {
-    return stable_unit_value(StratifiedSampler(1, kU64Max), kCorner, 0, kU32Max);
+  run.holds("JitteredSampler 1 stratum: one sample per pixel, in [0, 1)", [] {
+    return stable_unit_value(JitteredSampler(1, kU64Max), kCorner, 0, kU32Max);
   });
   run.holds("Pmj02Sampler of one sample", [] {
     return stable_unit_value(Pmj02Sampler(kU64Max, Decorrelation::shift, 0), kCorner, 0, kU32Max);
@@ -177,15 +177,15 @@ TEST_CASE("battery samplers: constructors with settings they cannot honour", "[b
 
 TEST_CASE("battery samplers: indices and dimensions past what a sampler holds", "[battery]") {
   battery::Run run("samplers/indices");
-  run.refuses("StratifiedSampler(1) sample 1", [] { (void)StratifiedSampler(1).value(kCorner, 1, 0); }, {"precondition", "index < samples_per_pixel()"});
-  run.refuses("StratifiedSampler(7) sample 49", [] { (void)StratifiedSampler(7).value(Pixel{}, 49, 0); }, {"index < samples_per_pixel()"});
-  run.refuses("StratifiedSampler(65535) sample 65535²", [] {
-    (void)StratifiedSampler(65535).value(Pixel{}, 65535u * 65535u, 0);
+  run.refuses("JitteredSampler(1) sample 1", [] { (void)JitteredSampler(1).value(kCorner, 1, 0); }, {"precondition", "index < samples_per_pixel()"});
+  run.refuses("JitteredSampler(7) sample 49", [] { (void)JitteredSampler(7).value(Pixel{}, 49, 0); }, {"index < samples_per_pixel()"});
+  run.refuses("JitteredSampler(65535) sample 65535²", [] {
+    (void)JitteredSampler(65535).value(Pixel{}, 65535u * 65535u, 0);
   }, {"index < samples_per_pixel()"});
-  run.holds("StratifiedSampler(65535) sample 65535² − 1 (the last)", [] {
-    return stable_unit_value(StratifiedSampler(65535, kU64Max), kCorner, 65535u * 65535u - 1, kU32Max);
+  run.holds("JitteredSampler(65535) sample 65535² − 1 (the last)", [] {
+    return stable_unit_value(JitteredSampler(65535, kU64Max), kCorner, 65535u * 65535u - 1, kU32Max);
   });
-  run.refuses("StratifiedSampler(3) sample UINT32_MAX", [] { (void)StratifiedSampler(3).value(Pixel{}, kU32Max, 0); },
+  run.refuses("JitteredSampler(3) sample UINT32_MAX", [] { (void)JitteredSampler(3).value(Pixel{}, kU32Max, 0); },
               {"index < samples_per_pixel()"});
   run.refuses("Pmj02Sampler(2^4) sample 16", [] { (void)Pmj02Sampler(0, Decorrelation::scramble, 4).value(kCorner, 16, 0); },
               {"index < samples_per_pixel()"});
@@ -240,8 +240,8 @@ TEST_CASE("battery samplers: indices and dimensions past what a sampler holds", 
   run.holds("SobolSampler sample UINT32_MAX, dimension UINT32_MAX", [] {
     return stable_unit_value(SobolSampler(kU64Max), kCorner, kU32Max, kU32Max);
   });
-  run.holds("IndependentSampler sample UINT32_MAX, dimension UINT32_MAX", [] {
-    return stable_unit_value(IndependentSampler(kU64Max, Decorrelation::shift), kCorner, kU32Max, kU32Max);
+  run.holds("PoissonSampler sample UINT32_MAX, dimension UINT32_MAX", [] {
+    return stable_unit_value(PoissonSampler(kU64Max, Decorrelation::shift), kCorner, kU32Max, kU32Max);
   });
   run.holds("HaltonSampler sample UINT32_MAX, dimension 1023, shifted", [] {
     return stable_unit_value(HaltonSampler(kU64Max, Decorrelation::shift), kCorner, kU32Max, 1023);
@@ -306,8 +306,8 @@ TEST_CASE("battery samplers: pixels at the 32-bit limits and extreme seeds keep 
   });
   for (const std::uint64_t seed : {std::uint64_t{0}, kU64Max}) {
     const std::string s = ", seed " + std::to_string(seed);
-    run.holds("StratifiedSampler(7) at the corner: one sample per cell of pairs 0 and 2^31 − 1" + s, [&] {
-      const StratifiedSampler x(7, seed);
+    run.holds("JitteredSampler(7) at the corner: one sample per cell of pairs 0 and 2^31 − 1" + s, [&] {
+      const JitteredSampler x(7, seed);
       for (const std::uint32_t d : {0u, kU32Max - 1}) {
         std::vector<char> seen(49, 0);
         for (const auto& [u, v] : pairs(x, kCorner, 0, 49, d)) {
@@ -325,8 +325,8 @@ TEST_CASE("battery samplers: pixels at the 32-bit limits and extreme seeds keep 
       }
       return true;
     });
-    run.holds("IndependentSampler at the corner: deterministic, in [0, 1)" + s, [&] {
-      const IndependentSampler x(seed);
+    run.holds("PoissonSampler at the corner: deterministic, in [0, 1)" + s, [&] {
+      const PoissonSampler x(seed);
       return in_unit_square(pairs(x, kCorner, kU32Max - 64, 64, kU32Max - 1)) &&
              pairs(x, kCorner, 0, 64, 0) == pairs(x, kCorner, 0, 64, 0);
     });

@@ -4,7 +4,7 @@
 #include <freqmc/freqmc.hpp>
 
 int main() {
-  const auto pattern = freqmc::patterns::regular<1>(4);
+  const auto pattern = freqmc::patterns::regular_grid<1>(4);
   const auto f = freqmc::integrands::callable<1>([](const freqmc::Point<1>& x) { return x[0]; });
   return static_cast<int>(freqmc::integration_error(pattern, f));
 }

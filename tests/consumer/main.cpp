@@ -9,7 +9,7 @@
 
 int main() {
   using namespace freqmc;
-  const auto grid = patterns::regular<1>(8);
+  const auto grid = patterns::regular_grid<1>(8);
   const integrands::TrigonometricPolynomial<1> f(0.5, {{{3}, {0.25, 0.0}}});
   const double measured = integration_error(grid, f);
   const AliasingError spectral = aliasing_error(grid, f, FrequencyGrid<1>(16));

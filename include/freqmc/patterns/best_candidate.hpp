@@ -458,6 +458,15 @@ struct BestCandidate {
   /// 0.68 r_pack at N = 40 for m = 1 → 4), at a cost growing with m.
   unsigned candidates_per_point = 1;
 
+  // Named construction: each returns a copy with one setting changed, as in
+  // BestCandidate{}.with_candidates_per_point(…).
+  /// @param value the new `seed`.
+  /// @return this generator with seed = value.
+  constexpr BestCandidate with_seed(std::uint64_t value) const noexcept { return detail::with_member(*this, &BestCandidate::seed, value); }
+  /// @param value the new `candidates_per_point`.
+  /// @return this generator with candidates_per_point = value.
+  constexpr BestCandidate with_candidates_per_point(unsigned value) const noexcept { return detail::with_member(*this, &BestCandidate::candidates_per_point, value); }
+
   /// The largest N: the cell indices are 32-bit.
   static constexpr std::size_t max_size = std::size_t{1} << 28;
   /// The largest m: point i draws up to m·i candidates (those that can win), so the cost

@@ -20,6 +20,15 @@
 namespace freqmc {
 namespace detail {
 
+/// A copy of `generator` with one setting changed: what the generators' named
+/// construction (with_seed(…), with_randomization(…), from_dimension(…)) calls.
+template <class Generator, class Field, class Value>
+constexpr Generator with_member(const Generator& generator, Field Generator::*member, Value value) noexcept {
+  Generator copy = generator;
+  copy.*member = value;
+  return copy;
+}
+
 /// The largest double below 1.
 inline constexpr double kBelowOne = 1.0 - 0x1.0p-53;
 

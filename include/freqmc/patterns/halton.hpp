@@ -38,6 +38,18 @@ struct Halton {
   /// The sequence's dimension of the pattern's axis 0.
   unsigned first_dimension = 0;
 
+  // Named construction: each returns a copy with one setting changed, as in
+  // Halton{}.from_dimension(…).
+  /// @param value the new `seed`.
+  /// @return this generator with seed = value.
+  constexpr Halton with_seed(std::uint64_t value) const noexcept { return detail::with_member(*this, &Halton::seed, value); }
+  /// @param value the new `randomization`.
+  /// @return this generator with randomization = value.
+  constexpr Halton with_randomization(HaltonRandomization value) const noexcept { return detail::with_member(*this, &Halton::randomization, value); }
+  /// @param value the new `first_dimension`.
+  /// @return this generator with first_dimension = value.
+  constexpr Halton from_dimension(unsigned value) const noexcept { return detail::with_member(*this, &Halton::first_dimension, value); }
+
   /// @param N the number of points.
   /// @param realization the realization r (any 64-bit value).
   /// @pre randomization is one of the three enumerators (throws freqmc::invalid_argument).

@@ -197,6 +197,15 @@ struct FibonacciLattice {
   std::uint64_t seed = 0;     ///< names the shift's streams
   bool random_shift = false;  ///< a uniform Cranley–Patterson shift per realization
 
+  // Named construction: each returns a copy with one setting changed, as in
+  // FibonacciLattice{}.with_random_shift(…).
+  /// @param value the new `seed`.
+  /// @return this generator with seed = value.
+  constexpr FibonacciLattice with_seed(std::uint64_t value) const noexcept { return detail::with_member(*this, &FibonacciLattice::seed, value); }
+  /// @param value the new `random_shift`.
+  /// @return this generator with random_shift = value.
+  constexpr FibonacciLattice with_random_shift(bool value) const noexcept { return detail::with_member(*this, &FibonacciLattice::random_shift, value); }
+
   /// @param N the number of points, a Fibonacci number F_m.
   /// @param realization the realization r: the shift's.
   /// @pre 1 ≤ N ≤ 2^32, N a Fibonacci number (1, 2, 3, 5, 8, …), and 3N doubles fit in
@@ -228,6 +237,18 @@ struct Korobov {
   /// A uniform Cranley–Patterson shift per realization.
   bool random_shift = false;
   std::uint64_t multiplier = 0;  ///< a, coprime with N; 0: the P_2-optimal one
+
+  // Named construction: each returns a copy with one setting changed, as in
+  // Korobov{}.with_multiplier(…).
+  /// @param value the new `seed`.
+  /// @return this generator with seed = value.
+  constexpr Korobov with_seed(std::uint64_t value) const noexcept { return detail::with_member(*this, &Korobov::seed, value); }
+  /// @param value the new `random_shift`.
+  /// @return this generator with random_shift = value.
+  constexpr Korobov with_random_shift(bool value) const noexcept { return detail::with_member(*this, &Korobov::random_shift, value); }
+  /// @param value the new `multiplier`.
+  /// @return this generator with multiplier = value.
+  constexpr Korobov with_multiplier(std::uint64_t value) const noexcept { return detail::with_member(*this, &Korobov::multiplier, value); }
 
   /// @param N the number of points.
   /// @param realization the realization r: the shift's.
@@ -267,6 +288,15 @@ struct RankOneLattice {
   std::uint64_t seed = 0;
   /// A uniform Cranley–Patterson shift per realization.
   bool random_shift = false;
+
+  // Named construction: each returns a copy with one setting changed, as in
+  // RankOneLattice{}.with_random_shift(…).
+  /// @param value the new `seed`.
+  /// @return this generator with seed = value.
+  constexpr RankOneLattice with_seed(std::uint64_t value) const noexcept { return detail::with_member(*this, &RankOneLattice::seed, value); }
+  /// @param value the new `random_shift`.
+  /// @return this generator with random_shift = value.
+  constexpr RankOneLattice with_random_shift(bool value) const noexcept { return detail::with_member(*this, &RankOneLattice::random_shift, value); }
   /// g, reduced mod N.
   std::array<std::uint64_t, std::size_t{Dim}> generating_vector{};
 
@@ -305,6 +335,18 @@ struct LatticeSequence {
   bool random_shift = false;
   /// The sequence's dimension of the pattern's axis 0.
   unsigned first_dimension = 0;
+
+  // Named construction: each returns a copy with one setting changed, as in
+  // LatticeSequence{}.from_dimension(…).
+  /// @param value the new `seed`.
+  /// @return this generator with seed = value.
+  constexpr LatticeSequence with_seed(std::uint64_t value) const noexcept { return detail::with_member(*this, &LatticeSequence::seed, value); }
+  /// @param value the new `random_shift`.
+  /// @return this generator with random_shift = value.
+  constexpr LatticeSequence with_random_shift(bool value) const noexcept { return detail::with_member(*this, &LatticeSequence::random_shift, value); }
+  /// @param value the new `first_dimension`.
+  /// @return this generator with first_dimension = value.
+  constexpr LatticeSequence from_dimension(unsigned value) const noexcept { return detail::with_member(*this, &LatticeSequence::first_dimension, value); }
 
   /// @param N the number of points.
   /// @param realization the realization r (any 64-bit value; unused without random_shift).

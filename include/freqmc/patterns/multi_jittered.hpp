@@ -128,6 +128,15 @@ struct MultiJittered {
   std::uint64_t seed = 0;
   std::size_t columns = 0;  ///< m, a divisor of N; 0: the largest divisor with m² ≤ N
 
+  // Named construction: each returns a copy with one setting changed, as in
+  // MultiJittered{}.with_columns(…).
+  /// @param value the new `seed`.
+  /// @return this generator with seed = value.
+  constexpr MultiJittered with_seed(std::uint64_t value) const noexcept { return detail::with_member(*this, &MultiJittered::seed, value); }
+  /// @param value the new `columns`.
+  /// @return this generator with columns = value.
+  constexpr MultiJittered with_columns(std::size_t value) const noexcept { return detail::with_member(*this, &MultiJittered::columns, value); }
+
   /// The m × n grid used for N points.
   /// @param N the number of points.
   /// @pre 1 ≤ N ≤ 2^32, and columns divides N when it is not 0 (throws
@@ -155,6 +164,15 @@ struct CorrelatedMultiJittered {
   /// Names the streams of the offsets and the shuffles.
   std::uint64_t seed = 0;
   std::size_t columns = 0;  ///< m, a divisor of N; 0: the largest divisor with m² ≤ N
+
+  // Named construction: each returns a copy with one setting changed, as in
+  // CorrelatedMultiJittered{}.with_columns(…).
+  /// @param value the new `seed`.
+  /// @return this generator with seed = value.
+  constexpr CorrelatedMultiJittered with_seed(std::uint64_t value) const noexcept { return detail::with_member(*this, &CorrelatedMultiJittered::seed, value); }
+  /// @param value the new `columns`.
+  /// @return this generator with columns = value.
+  constexpr CorrelatedMultiJittered with_columns(std::size_t value) const noexcept { return detail::with_member(*this, &CorrelatedMultiJittered::columns, value); }
 
   /// The m × n grid used for N points.
   /// @param N the number of points.

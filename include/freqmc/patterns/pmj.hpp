@@ -43,7 +43,7 @@ inline SamplingPattern<2> pmj_pattern(const std::vector<std::uint64_t>& X, const
 }
 
 /// The first 2^log2_count PMJ02 points of (seed, realization), the table a per-pixel
-/// sampler shares between pixels: x[i], y[i] are point i of patterns::PMJ02{seed}(N,
+/// sampler shares between pixels: x[i], y[i] are point i of patterns::Pmj02<2>{seed}(N,
 /// realization) for any N > i. Each value is a double that is an exact multiple of
 /// 2^−53 (x·2^53 is its 53-bit fixed-point integer), strictly inside its strata.
 struct Pmj02Table {
@@ -72,7 +72,9 @@ namespace patterns {
 /// Progressive multi-jittered sequence (PMJ, Christensen et al. 2018): every prefix of
 /// 2^L points is stratified in the 2^L strata of each axis and in the square (L even)
 /// or 2:1 and 1:2 (L odd) grids of 2^L cells. Any N ≤ 2^32; progressive.
-struct PMJ {
+template <int Dim = 2>
+struct Pmj {
+  static_assert(Dim == 2, "freqmc: the progressive multi-jittered sequences are 2-D constructions");
   /// The dimension, 2.
   static constexpr int dimension = 2;
   /// Names the random choices of the construction (sequences/pmj.hpp).
@@ -95,7 +97,9 @@ struct PMJ {
 /// Progressive multi-jittered (0,2) sequence (PMJ02, Christensen et al. 2018): every
 /// prefix of 2^L points is a (0, L, 2)-net in base 2 — one point in each elementary
 /// interval 2^−i × 2^−(L−i), i = 0 … L. Any N ≤ 2^32; progressive.
-struct PMJ02 {
+template <int Dim = 2>
+struct Pmj02 {
+  static_assert(Dim == 2, "freqmc: the progressive multi-jittered sequences are 2-D constructions");
   /// The dimension, 2.
   static constexpr int dimension = 2;
   /// Names the random choices of the construction (sequences/pmj.hpp).
@@ -114,6 +118,11 @@ struct PMJ02 {
     return detail::pmj_pattern(X, Y);
   }
 };
+
+/// The former name of Pmj<2>.
+using PMJ [[deprecated("freqmc: PMJ is Pmj<2>, a template as Poisson<2> is")]] = Pmj<2>;
+/// The former name of Pmj02<2>.
+using PMJ02 [[deprecated("freqmc: PMJ02 is Pmj02<2>, a template as Poisson<2> is")]] = Pmj02<2>;
 
 }  // namespace patterns
 }  // namespace freqmc

@@ -17,13 +17,13 @@ namespace patterns {
 
 /// Coordinate j of point i is value i of the stream (pixel_seed(seed, realization), 0, j):
 /// realization r is keyed by the seeding function (sequences/seeding.hpp) as pixel key
-/// r of IndependentSampler(seed), so the pattern is samples 0 … N − 1 of that pixel,
+/// r of PoissonSampler(seed), so the pattern is samples 0 … N − 1 of that pixel,
 /// bit for bit. A pattern's first M points do not depend on N (it is progressive).
 template <int Dim>
 struct Poisson {
   /// The dimension, Dim.
   static constexpr int dimension = Dim;
-  /// The seed: realization r is pixel r of IndependentSampler(seed).
+  /// The seed: realization r is pixel r of PoissonSampler(seed).
   std::uint64_t seed = 0;
 
   /// @param N the number of points.

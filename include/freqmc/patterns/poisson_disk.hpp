@@ -349,6 +349,15 @@ struct PoissonDisk {
   /// max_candidates.
   unsigned candidates = 30;
 
+  // Named construction: each returns a copy with one setting changed, as in
+  // PoissonDisk<2>::with_radius(0.01).with_candidates(20) (with_radius checks the radius).
+  /// @param value the new `seed`.
+  /// @return this generator with seed = value.
+  constexpr PoissonDisk with_seed(std::uint64_t value) const noexcept { return detail::with_member(*this, &PoissonDisk::seed, value); }
+  /// @param value the new `candidates`.
+  /// @return this generator with candidates = value.
+  constexpr PoissonDisk with_candidates(unsigned value) const noexcept { return detail::with_member(*this, &PoissonDisk::candidates, value); }
+
   /// The largest k: a point is then missed with probability below (1 − 0.149)^1024 <
   /// 10^-71 (header comment), and each active point costs up to k candidates.
   static constexpr unsigned max_candidates = 1024;

@@ -27,7 +27,7 @@ namespace patterns {
 ///      in this machine's memory (throws freqmc::invalid_argument).
 /// @return the n^Dim points, axis 0 fastest, weights 1/n^Dim.
 template <int Dim>
-SamplingPattern<Dim> regular(std::size_t n, double offset = 0.0) {
+SamplingPattern<Dim> regular_grid(std::size_t n, double offset = 0.0) {
   if (n == 0) detail::fail("a regular grid needs n > 0 points per axis");
   if (!(offset >= 0.0 && offset < 1.0)) detail::fail("regular grid offset ", offset, " must lie in [0, 1)");
   std::size_t count = 1;
@@ -49,7 +49,18 @@ SamplingPattern<Dim> regular(std::size_t n, double offset = 0.0) {
   return SamplingPattern<Dim>(std::move(points));
 }
 
-/// The regular grid as a generator: (N, realization) → regular<Dim>(N^{1/Dim}, offset).
+/// The former name of regular_grid: n is points per axis, where a generator's N
+/// (Regular<Dim>{}(N)) is the total.
+/// @param n the points per axis.
+/// @param offset the points' offset in their cells, in cells.
+/// @return regular_grid<Dim>(n, offset).
+template <int Dim>
+[[deprecated("freqmc: regular<Dim>(n) is regular_grid<Dim>(n), n points per axis")]] SamplingPattern<Dim> regular(
+    std::size_t n, double offset = 0.0) {
+  return regular_grid<Dim>(n, offset);
+}
+
+/// The regular grid as a generator: (N, realization) → regular_grid<Dim>(N^{1/Dim}, offset).
 /// Deterministic: every realization is the same grid (shift it with CranleyPatterson).
 template <int Dim>
 struct Regular {
@@ -64,7 +75,7 @@ struct Regular {
   ///      freqmc::invalid_argument).
   /// @return regular<Dim>(n, offset), whatever the realization.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t /*realization*/ = 0) const {
-    return regular<Dim>(detail::exact_root(N, Dim, "a regular grid"), offset);
+    return regular_grid<Dim>(detail::exact_root(N, Dim, "a regular grid"), offset);
   }
 };
 

@@ -46,6 +46,18 @@ struct Sobol {
   /// The sequence's dimension of the pattern's axis 0.
   unsigned first_dimension = 0;
 
+  // Named construction: each returns a copy with one setting changed, as in
+  // Sobol<2>{}.with_seed(7).with_randomization(SobolRandomization::owen).from_dimension(2).
+  /// @param value the new `seed`.
+  /// @return this generator with seed = value.
+  constexpr Sobol with_seed(std::uint64_t value) const noexcept { return detail::with_member(*this, &Sobol::seed, value); }
+  /// @param value the new `randomization`.
+  /// @return this generator with randomization = value.
+  constexpr Sobol with_randomization(SobolRandomization value) const noexcept { return detail::with_member(*this, &Sobol::randomization, value); }
+  /// @param value the new `first_dimension`.
+  /// @return this generator with first_dimension = value.
+  constexpr Sobol from_dimension(unsigned value) const noexcept { return detail::with_member(*this, &Sobol::first_dimension, value); }
+
   /// @param N the number of points.
   /// @param realization the realization r (any 64-bit value).
   /// @pre randomization is one of the four enumerators (throws freqmc::invalid_argument).

@@ -2,9 +2,9 @@
 // freqmc/samplers/stratified.hpp — independent and stratified (jittered) samples
 // through the per-pixel query API (see pixel.hpp).
 //
-// IndependentSampler: every value an independent uniform, Philox4x32-10 of (pixel's
+// PoissonSampler: every value an independent uniform, Philox4x32-10 of (pixel's
 // seed, index, dimension): the baseline, E|Ŝ(k)|² = 1/N at every k ≠ 0.
-// StratifiedSampler: n × n strata per dimension pair (n² samples per pixel); sample i
+// JitteredSampler: n × n strata per dimension pair (n² samples per pixel); sample i
 // of pair p lies in stratum π_p(i) with a uniform offset inside it, π_p a random
 // permutation of the n² strata drawn per pixel and pair, so that pairs are not
 // correlated with each other (sample i does not sit in the same stratum of the lens
@@ -25,12 +25,12 @@ namespace freqmc {
 namespace samplers {
 
 /// Independent uniform values: plain Monte Carlo through the query API.
-class IndependentSampler : public PixelDraws<IndependentSampler> {
+class PoissonSampler : public PixelDraws<PoissonSampler> {
  public:
   /// @param seed the sampler's seed.
   /// @param decorrelation how pixels differ.
   /// @pre decorrelation is one of the three enumerators (throws freqmc::invalid_argument).
-  explicit IndependentSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble)
+  explicit PoissonSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble)
       : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
     detail::check_decorrelation(decorrelation);
   }
@@ -66,14 +66,14 @@ class IndependentSampler : public PixelDraws<IndependentSampler> {
 };
 
 /// Jittered samples: n × n strata per dimension pair, samples_per_pixel = n².
-class StratifiedSampler : public PixelDraws<StratifiedSampler> {
+class JitteredSampler : public PixelDraws<JitteredSampler> {
  public:
   /// @param strata_per_axis n: n × n strata per dimension pair.
   /// @param seed the sampler's seed.
   /// @param decorrelation how pixels differ.
   /// @pre decorrelation is one of the three enumerators, and 1 ≤ n ≤ 65 535 (throws
   ///      freqmc::invalid_argument).
-  StratifiedSampler(std::uint32_t strata_per_axis, std::uint64_t seed = 0,
+  JitteredSampler(std::uint32_t strata_per_axis, std::uint64_t seed = 0,
                     Decorrelation decorrelation = Decorrelation::scramble)
       : n_(strata_per_axis), seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
     detail::check_decorrelation(decorrelation);
@@ -125,6 +125,11 @@ class StratifiedSampler : public PixelDraws<StratifiedSampler> {
   std::uint64_t key_;  // sampler_key(seed_)
   Decorrelation decorrelation_;
 };
+
+/// The former name of PoissonSampler.
+using IndependentSampler [[deprecated("freqmc: IndependentSampler is PoissonSampler (the paper's word)")]] = PoissonSampler;
+/// The former name of JitteredSampler.
+using StratifiedSampler [[deprecated("freqmc: StratifiedSampler is JitteredSampler (the paper's word)")]] = JitteredSampler;
 
 }  // namespace samplers
 }  // namespace freqmc
