@@ -109,18 +109,20 @@ struct Base {
   std::uint32_t digits;  ///< K, the number of digit positions used
 };
 
-/// The first kHaltonDimensions primes, by trial division, with their constants.
+/// The largest base, the kHaltonDimensions-th prime (checked below).
+inline constexpr std::uint64_t kLargestBase = 8161;
+
+/// The first kHaltonDimensions primes, by the sieve of Eratosthenes on [2, 8161], with
+/// their constants. (A sieve: trial division by the primes found so far cost half a
+/// second of compile time in every program that includes this header.)
 constexpr std::array<Base, kHaltonDimensions> make_bases() {
   std::array<Base, kHaltonDimensions> bases{};
+  bool composite[kLargestBase + 1] = {};
   std::uint32_t count = 0;
-  for (std::uint64_t candidate = 2; count < kHaltonDimensions; ++candidate) {
-    bool prime = true;
-    for (std::uint32_t k = 0; k < count && bases[k].base * bases[k].base <= candidate; ++k)
-      if (candidate % bases[k].base == 0) {
-        prime = false;
-        break;
-      }
-    if (!prime) continue;
+  for (std::uint64_t candidate = 2; candidate <= kLargestBase && count < kHaltonDimensions; ++candidate) {
+    if (composite[candidate]) continue;
+    for (std::uint64_t multiple = candidate * candidate; multiple <= kLargestBase; multiple += candidate)
+      composite[multiple] = true;
     Base b{candidate, ~std::uint64_t{0} / candidate + 1, 1, 0};
     while (b.power <= (std::uint64_t{1} << 53) / candidate) {
       b.power *= candidate;
