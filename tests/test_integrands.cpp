@@ -3,6 +3,9 @@
 // against independent computations.
 #include <freqmc/freqmc.hpp>
 
+#include <Eigen/Cholesky>  // the reference solvers
+#include <Eigen/Eigenvalues>
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -212,6 +215,58 @@ TEST_CASE("2-D eigenvalues and Cholesky factors in closed form agree with Eigen'
     CHECK_FALSE(detail::CholeskyFactor<2>(m).positive_definite);
     CHECK(detail::symmetric_eigenvalue_range<2>(m)[0] <= 0.0);
   }
+}
+
+/// The 3-D and 4-D eigenvalue range (Jacobi) and Cholesky factor against Eigen's solvers.
+template <int Dim>
+void check_decompositions_against_eigen(std::uint64_t seed) {
+  using Matrix = Eigen::Matrix<double, Dim, Dim>;
+  const double u = 0x1.0p-53;
+  const RandomStream s(seed, 0, Dim);
+  std::uint64_t next = 0;
+  for (int t = 0; t < 500; ++t) {
+    // Σ = Q diag(λ) Qᵀ, Q orthogonal (the eigenvectors of a random symmetric matrix),
+    // λ log-uniform over [1e-12, 1]·scale, so conditions reach 1e12.
+    Matrix r;
+    for (int i = 0; i < Dim; ++i)
+      for (int j = 0; j <= i; ++j) r(i, j) = r(j, i) = 2.0 * s.uniform(next++) - 1.0;
+    const Eigen::SelfAdjointEigenSolver<Matrix> basis(r);
+    const double scale = std::exp2(40.0 * s.uniform(next++) - 20.0);
+    Matrix lambda = Matrix::Zero();
+    for (int j = 0; j < Dim; ++j) lambda(j, j) = scale * std::exp2(-40.0 * s.uniform(next++));
+    const Matrix m = basis.eigenvectors() * lambda * basis.eigenvectors().transpose();
+    const Matrix sym = (m + m.transpose()) * 0.5;
+    const auto range = detail::symmetric_eigenvalue_range<Dim>(sym);
+    const Eigen::SelfAdjointEigenSolver<Matrix> eigen(sym, Eigen::EigenvaluesOnly);
+    const double norm = sym.cwiseAbs().maxCoeff() * Dim;
+    INFO("Dim = " << Dim << ", t = " << t << ", λ = " << range[0] << ", " << range[1]);
+    CHECK(std::abs(range[1] - eigen.eigenvalues().maxCoeff()) <= 8 * Dim * u * norm);
+    CHECK(std::abs(range[0] - eigen.eigenvalues().minCoeff()) <= 8 * Dim * u * norm);
+    const detail::CholeskyFactor<Dim> chol(sym);
+    const Eigen::LLT<Matrix> llt(sym);
+    REQUIRE(chol.positive_definite == (llt.info() == Eigen::Success));
+    if (!chol.positive_definite) continue;
+    const Matrix inverse = llt.solve(Matrix::Identity());
+    const double cond = eigen.eigenvalues().maxCoeff() / eigen.eigenvalues().minCoeff();
+    CHECK((chol.inverse - inverse).cwiseAbs().maxCoeff() <= 8 * Dim * u * cond * inverse.cwiseAbs().maxCoeff());
+    for (int j = 0; j < Dim; ++j)
+      CHECK(std::abs(chol.diagonal[static_cast<std::size_t>(j)] - llt.matrixLLT()(j, j)) <=
+            8 * Dim * u * cond * std::sqrt(norm));
+  }
+  // Not positive definite: zero, negative definite, and indefinite with λ_min = −1
+  // exactly ([[1, 2], [2, 1]] in the leading block, 1 elsewhere).
+  Matrix indefinite = Matrix::Identity();
+  indefinite(0, 1) = indefinite(1, 0) = 2.0;
+  for (const Matrix& m : {Matrix(Matrix::Zero()), Matrix(-Matrix::Identity()), indefinite})
+    CHECK_FALSE(detail::CholeskyFactor<Dim>(m).positive_definite);
+  CHECK(detail::symmetric_eigenvalue_range<Dim>(Matrix(-Matrix::Identity()))[0] == -1.0);
+  CHECK(detail::symmetric_eigenvalue_range<Dim>(indefinite)[0] == Approx(-1.0).epsilon(1e-15));
+  CHECK(detail::symmetric_eigenvalue_range<Dim>(indefinite)[1] == Approx(3.0).epsilon(1e-15));
+}
+
+TEST_CASE("3-D and 4-D eigenvalues (Jacobi) and Cholesky factors agree with Eigen's solvers", "[gaussian]") {
+  check_decompositions_against_eigen<3>(78);
+  check_decompositions_against_eigen<4>(79);
 }
 
 TEST_CASE("boxes and steps: exact coefficients, f at the jumps, no tail bound", "[step]") {

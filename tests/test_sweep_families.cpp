@@ -16,6 +16,8 @@
 #include <freqmc/freqmc.hpp>
 #include <freqmc/integrands/sweep_families.hpp>
 
+#include <Eigen/Eigenvalues>  // the reference solver
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>

@@ -8,8 +8,7 @@
 // ∫_{K+1}^∞ e^{−b t²} dt, the integral being √π erfc(√b (K+1))/(2√b), b = 2π² a_j.
 #pragma once
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <array>
@@ -30,10 +29,13 @@ namespace detail {
 /// one and two dimensions in closed form, each to a few ulps of itself:
 /// λ_max = m + √(h² + b²) (m, h the half sum and half difference of the diagonal) has
 /// no cancellation, and λ_min = det/λ_max with det = ad − b² from an fma and the exact
-/// rounding error of b² (no cancellation either). In three dimensions and more, Eigen's
-/// solver (to a few ulps of the matrix norm): it is kept out of the 2-D Gaussian that
-/// every sweep family builds, whose instantiation would otherwise cost every program
-/// including freqmc.hpp seconds of compile time.
+/// rounding error of b² (no cancellation either). In three dimensions and more, by the
+/// cyclic Jacobi method (C. G. J. Jacobi 1846; G. H. Golub & C. F. Van Loan, Matrix
+/// Computations, 4th ed., §8.5): rotations that zero one off-diagonal entry each, swept
+/// until every off-diagonal entry is negligible beside its two diagonal entries, to a
+/// few ulps of the matrix norm like any backward-stable solver. Written out rather
+/// than taken from Eigen's solvers, whose modules (Eigen/Eigenvalues, Eigen/Cholesky)
+/// would cost every program including this header a quarter of a second to compile.
 template <int Dim>
 std::array<double, 2> symmetric_eigenvalue_range(const Eigen::Matrix<double, Dim, Dim>& m) {
   if constexpr (Dim == 1) {
@@ -45,15 +47,53 @@ std::array<double, 2> symmetric_eigenvalue_range(const Eigen::Matrix<double, Dim
     const double det = std::fma(a, d, -square) - square_error;
     return {largest > 0.0 ? det / largest : std::min(a, d), largest};
   } else {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Dim, Dim>> eigen(m, Eigen::EigenvaluesOnly);
-    return {eigen.eigenvalues().minCoeff(), eigen.eigenvalues().maxCoeff()};
+    double a[std::size_t{Dim}][std::size_t{Dim}];
+    for (int i = 0; i < Dim; ++i)
+      for (int j = 0; j <= i; ++j) a[i][j] = a[j][i] = m(i, j);
+    for (int sweep = 0; sweep < 64; ++sweep) {
+      bool rotated = false;
+      for (int p = 0; p < Dim - 1; ++p)
+        for (int q = p + 1; q < Dim; ++q) {
+          const double apq = a[p][q];
+          // Zero already, or negligible: below 2^-60 of both diagonal entries.
+          if (std::abs(apq) <= 0x1.0p-60 * std::min(std::abs(a[p][p]), std::abs(a[q][q]))) {
+            a[p][q] = a[q][p] = 0.0;
+            continue;
+          }
+          rotated = true;
+          // The rotation (c, s) with t = s/c the smaller root of t² + 2θt − 1 = 0,
+          // θ = (a_qq − a_pp)/(2 a_pq) (Golub & Van Loan, Algorithm 8.5.1).
+          const double theta = (a[q][q] - a[p][p]) / (2.0 * apq);
+          const double t = std::abs(theta) > 0x1.0p+500
+                               ? 0.5 / theta  // θ² would overflow; t = 1/(2θ) to within 1/θ²
+                               : (theta >= 0.0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(std::fma(theta, theta, 1.0)));
+          const double c = 1.0 / std::sqrt(std::fma(t, t, 1.0)), s = t * c;
+          a[p][p] -= t * apq;
+          a[q][q] += t * apq;
+          a[p][q] = a[q][p] = 0.0;
+          for (int r = 0; r < Dim; ++r) {
+            if (r == p || r == q) continue;
+            const double arp = a[r][p], arq = a[r][q];
+            a[r][p] = a[p][r] = c * arp - s * arq;
+            a[r][q] = a[q][r] = s * arp + c * arq;
+          }
+        }
+      if (!rotated) break;
+    }
+    double least = a[0][0], largest = a[0][0];
+    for (int j = 1; j < Dim; ++j) {
+      least = std::min(least, a[j][j]);
+      largest = std::max(largest, a[j][j]);
+    }
+    return {least, largest};
   }
 }
 
 /// Cholesky factor Σ = LLᵀ of a symmetric matrix: whether it exists (Σ positive
 /// definite), the diagonal of L and Σ⁻¹. In one and two dimensions in closed form
-/// (L_00 = √a, L_11 = √(det/a), Σ⁻¹ = [d, −b; −b, a]/det, det as above), beyond by
-/// Eigen's LLT; kept out of the 2-D Gaussian for the same reason.
+/// (L_00 = √a, L_11 = √(det/a), Σ⁻¹ = [d, −b; −b, a]/det, det as above), beyond by the
+/// Cholesky–Banachiewicz recurrence (what Eigen's LLT computes for small matrices,
+/// written out for the same reason) and Σ⁻¹ = L⁻ᵀL⁻¹ by two triangular solves a column.
 template <int Dim>
 struct CholeskyFactor {
   bool positive_definite = false;
@@ -71,12 +111,41 @@ struct CholeskyFactor {
       const double det = std::fma(a, d, -square) - square_error;
       positive_definite = a > 0.0 && det > 0.0;
       diagonal = {std::sqrt(a), std::sqrt(det / a)};
-      inverse << d / det, -b / det, -b / det, a / det;
+      inverse(0, 0) = d / det;
+      inverse(0, 1) = inverse(1, 0) = -b / det;
+      inverse(1, 1) = a / det;
     } else {
-      const Eigen::LLT<Eigen::Matrix<double, Dim, Dim>> llt(m);
-      positive_definite = llt.info() == Eigen::Success;
-      for (int j = 0; j < Dim; ++j) diagonal[static_cast<std::size_t>(j)] = llt.matrixLLT()(j, j);
-      inverse = llt.solve(Eigen::Matrix<double, Dim, Dim>::Identity());
+      double l[std::size_t{Dim}][std::size_t{Dim}] = {};  // L, lower triangle
+      positive_definite = true;
+      for (int k = 0; k < Dim && positive_definite; ++k)
+        for (int i = k; i < Dim; ++i) {
+          double v = m(i, k);
+          for (int j = 0; j < k; ++j) v -= l[i][j] * l[k][j];
+          if (i > k) {
+            l[i][k] = v / l[k][k];
+          } else if (v > 0.0) {
+            l[k][k] = std::sqrt(v);
+          } else {
+            positive_definite = false;
+            break;
+          }
+        }
+      for (int j = 0; j < Dim; ++j) diagonal[static_cast<std::size_t>(j)] = l[j][j];
+      inverse.setZero();
+      if (!positive_definite) return;
+      for (int c = 0; c < Dim; ++c) {
+        double y[std::size_t{Dim}];  // L y = e_c
+        for (int i = 0; i < Dim; ++i) {
+          double v = i == c ? 1.0 : 0.0;
+          for (int j = 0; j < i; ++j) v -= l[i][j] * y[j];
+          y[i] = v / l[i][i];
+        }
+        for (int i = Dim - 1; i >= 0; --i) {  // Lᵀ x = y, x the column c of Σ⁻¹
+          double v = y[i];
+          for (int j = i + 1; j < Dim; ++j) v -= l[j][i] * inverse(j, c);
+          inverse(i, c) = v / l[i][i];
+        }
+      }
     }
   }
 };
@@ -129,7 +198,9 @@ class Gaussian {
           worst_j = j;
         }
       }
-    const double largest = covariance.cwiseAbs().maxCoeff();
+    double largest = 0.0;
+    for (int i = 0; i < Dim; ++i)
+      for (int j = 0; j < Dim; ++j) largest = std::max(largest, std::abs(covariance(i, j)));
     if (std::abs(covariance(worst_i, worst_j) - covariance(worst_j, worst_i)) > 1e-15 * largest)
       detail::fail("a Gaussian's covariance must be symmetric; entries (", worst_i, ", ", worst_j, ") and (", worst_j,
                    ", ", worst_i, ") are ", covariance(worst_i, worst_j), " and ", covariance(worst_j, worst_i));
@@ -138,7 +209,11 @@ class Gaussian {
     std::frexp(largest, &e);
     e -= e & 1;  // even, so that √(2^{e·Dim}) = 2^{e·Dim/2} is exact
     scale_exponent_ = e;
-    scaled_ = covariance * std::ldexp(1.0, -e);  // entries of magnitude below 2
+    // Entry by entry here and below, not by Eigen's expressions: the 2-D Gaussian of
+    // the sweep families is built by non-template code, which would instantiate them in
+    // every program that includes freqmc.hpp.
+    for (int i = 0; i < Dim; ++i)
+      for (int j = 0; j < Dim; ++j) scaled_(i, j) = covariance(i, j) * std::ldexp(1.0, -e);  // magnitude below 2
     const std::array<double, 2> range = detail::symmetric_eigenvalue_range<Dim>(scaled_);
     const double lmin = std::ldexp(range[0], e), lmax = std::ldexp(range[1], e);
     const detail::CholeskyFactor<Dim> cholesky(scaled_);
@@ -156,8 +231,13 @@ class Gaussian {
                    " Fourier modes) per value, more than 2^20: it is too anisotropic to evaluate");
     by_images_ = image_terms <= mode_terms;
     reach_ = static_cast<int>(by_images_ ? images : modes);
-    precision_ = cholesky.inverse * std::ldexp(1.0, -e);
-    if (!precision_.allFinite())
+    bool finite = true;
+    for (int i = 0; i < Dim; ++i)
+      for (int j = 0; j < Dim; ++j) {
+        precision_(i, j) = cholesky.inverse(i, j) * std::ldexp(1.0, -e);
+        finite = finite && std::isfinite(precision_(i, j));
+      }
+    if (!finite)
       detail::fail("a Gaussian's covariance has least eigenvalue ", lmin, ": its inverse overflows a double");
     double mantissa = std::pow(2.0 * detail::pi, 0.5 * Dim);
     long exponent = static_cast<long>(e / 2) * Dim;
@@ -171,7 +251,9 @@ class Gaussian {
     if (!std::isnormal(integral_))
       detail::fail("a Gaussian's integral (2π)^{Dim/2} √det Σ = ", mantissa, "·2^", exponent, " (eigenvalues ", lmin,
                    " to ", lmax, ") is outside the normal double range");
-    const bool diagonal = (covariance - Matrix(covariance.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0;
+    bool diagonal = true;
+    for (int i = 0; i < Dim; ++i)
+      for (int j = 0; j < Dim; ++j) diagonal = diagonal && (i == j || covariance(i, j) == 0.0);
     for (int j = 0; j < Dim; ++j)
       // λ_min from the solver is within a few ulps of ‖Σ‖: shrink it by far more.
       decay_[j] = 2.0 * detail::pi * detail::pi * (diagonal ? covariance(j, j) : lmin * (1.0 - 1e-12) - 1e-15 * lmax);
@@ -191,7 +273,10 @@ class Gaussian {
     if (!std::isfinite(sigma * sigma)) detail::fail("Gaussian sigma ", sigma, ": its variance σ² overflows a double");
     if (!std::isnormal(sigma * sigma))
       detail::fail("Gaussian sigma ", sigma, ": its variance σ² underflows (below 2^-1022)");
-    return Gaussian(center, Matrix::Identity() * (sigma * sigma));
+    Matrix covariance;
+    for (int i = 0; i < Dim; ++i)
+      for (int j = 0; j < Dim; ++j) covariance(i, j) = i == j ? sigma * sigma : 0.0;
+    return Gaussian(center, covariance);
   }
 
   /// f(x), periodic: any finite x, reduced to [0, 1)^Dim first (x itself there);

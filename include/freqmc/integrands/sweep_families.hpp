@@ -180,8 +180,8 @@ class HalfPlane {
   /// I = 1; a point far from the square, |p| ≫ 1, places the line within a few units
   /// of 2^-53·|p|₁).
   HalfPlane(const Point<2>& normal, const Point<2>& point) : point_(point) {
-    if (!normal.allFinite()) detail::fail("half-plane normal (", normal[0], ", ", normal[1], ") is not finite");
-    if (!point.allFinite()) detail::fail("half-plane point (", point[0], ", ", point[1], ") is not finite");
+    if (!std::isfinite(normal[0]) || !std::isfinite(normal[1])) detail::fail("half-plane normal (", normal[0], ", ", normal[1], ") is not finite");
+    if (!std::isfinite(point[0]) || !std::isfinite(point[1])) detail::fail("half-plane point (", point[0], ", ", point[1], ") is not finite");
     const double largest = std::max(std::abs(normal[0]), std::abs(normal[1]));
     if (!(largest > 0.0)) detail::fail("half-plane normal (", normal[0], ", ", normal[1], ") must be non-zero");
     int e = 0;
@@ -336,9 +336,10 @@ struct RandomGaussian {
     try {
       (void)Gaussian<2>::isotropic(Point<2>(0.0, 0.0), sigma_min);
       (void)Gaussian<2>::isotropic(Point<2>(0.0, 0.0), sigma_max);
-      Eigen::Matrix2d extreme = Eigen::Matrix2d::Zero();
+      Eigen::Matrix2d extreme;
       extreme(0, 0) = sigma_min * sigma_min;
       extreme(1, 1) = sigma_max * sigma_max;
+      extreme(0, 1) = extreme(1, 0) = 0.0;
       (void)Gaussian<2>(Point<2>(0.0, 0.0), extreme);
     } catch (const invalid_argument& e) {
       detail::rethrow_with(e, "random Gaussian scales [", sigma_min, ", ", sigma_max, "]");
