@@ -64,25 +64,26 @@ using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 /// would split the product over omp_get_max_threads() (or Eigen::setNbThreads())
 /// threads when it is not inside an active parallel region, and block the depth
 /// differently for each count; the sums would then change their order, and their bits,
-/// with the caller's thread settings.
-inline void serial_product_transposed(Eigen::Index rows, Eigen::Index cols, Eigen::Index depth, const double* lhs,
-                                      Eigen::Index lhs_stride, const double* rhs, Eigen::Index rhs_stride,
-                                      double* res) {
+/// with the caller's thread settings. A template (Scalar is double), so that the GEMM
+/// kernel is instantiated only in programs that compute a direct spectrum.
+template <class Scalar>
+void serial_product_transposed(Eigen::Index rows, Eigen::Index cols, Eigen::Index depth, const Scalar* lhs,
+                               Eigen::Index lhs_stride, const Scalar* rhs, Eigen::Index rhs_stride, Scalar* res) {
   using Eigen::ColMajor;
   using Eigen::Dynamic;
   using Eigen::RowMajor;
-  std::fill(res, res + rows * cols, 0.0);  // the kernel adds to res
-  Eigen::internal::gemm_blocking_space<ColMajor, double, double, Dynamic, Dynamic, Dynamic, 1, false> blocking(
+  std::fill(res, res + rows * cols, Scalar(0));  // the kernel adds to res
+  Eigen::internal::gemm_blocking_space<ColMajor, Scalar, Scalar, Dynamic, Dynamic, Dynamic, 1, false> blocking(
       rows, cols, depth, 1, true);
   // rhsᵀ is depth × cols column-major with leading dimension rhs_stride.
 #if EIGEN_VERSION_AT_LEAST(3, 3, 90)
-  Eigen::internal::general_matrix_matrix_product<Eigen::Index, double, RowMajor, false, double, ColMajor, false,
+  Eigen::internal::general_matrix_matrix_product<Eigen::Index, Scalar, RowMajor, false, Scalar, ColMajor, false,
                                                  ColMajor, 1>::run(rows, cols, depth, lhs, lhs_stride, rhs, rhs_stride,
-                                                                   res, 1, rows, 1.0, blocking);
+                                                                   res, 1, rows, Scalar(1), blocking);
 #else
-  Eigen::internal::general_matrix_matrix_product<Eigen::Index, double, RowMajor, false, double, ColMajor, false,
+  Eigen::internal::general_matrix_matrix_product<Eigen::Index, Scalar, RowMajor, false, Scalar, ColMajor, false,
                                                  ColMajor>::run(rows, cols, depth, lhs, lhs_stride, rhs, rhs_stride, res,
-                                                                rows, 1.0, blocking);
+                                                                rows, Scalar(1), blocking);
 #endif
 }
 
