@@ -109,8 +109,8 @@ if(PROJECT_IS_TOP_LEVEL)
     # here, whose comments are not yet in Doxygen form.
     if(FREQMC_BUILD_TESTS)
       set(FREQMC_DOCS_NOT_YET_CHECKED
-        "${PROJECT_SOURCE_DIR}/include/freqmc/integrands/sweep_families.hpp"
-        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/sweep_prediction.hpp"
+        "${PROJECT_SOURCE_DIR}/include/freqmc/integrands/random_families.hpp"
+        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/spectral_mse.hpp"
         "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/convergence.hpp")
       list(JOIN FREQMC_DOCS_NOT_YET_CHECKED "\" \"" docs_excluded)
       file(WRITE "${PROJECT_BINARY_DIR}/Doxyfile.docs-check"

@@ -20,10 +20,10 @@
 #include <freqmc/fft.hpp>
 #include <freqmc/analysis/convergence.hpp>
 #include <freqmc/freqmc.hpp>
-#include <freqmc/integrands/sweep_families.hpp>
+#include <freqmc/integrands/random_families.hpp>
 #include <freqmc/patterns/blue_noise.hpp>
 #if defined(FREQMC_HAVE_FFTW)
-#include <freqmc/analysis/sweep_prediction.hpp>
+#include <freqmc/analysis/spectral_mse.hpp>
 #endif
 
 #include <cmath>

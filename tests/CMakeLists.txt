@@ -14,7 +14,7 @@ set(FREQMC_TESTS
   test_multi_jittered
   test_blue_noise
   test_pixel_samplers
-  test_sweep_families
+  test_random_families
   test_digests
   test_pixel_assert
   test_pixel_contract

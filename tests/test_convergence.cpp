@@ -6,7 +6,7 @@
 
 #include <freqmc/fft.hpp>
 #include <freqmc/analysis/convergence.hpp>
-#include <freqmc/analysis/sweep_prediction.hpp>
+#include <freqmc/analysis/spectral_mse.hpp>
 #include <freqmc/freqmc.hpp>
 #ifdef FREQMC_HAVE_JSON
 #include <freqmc/analysis/convergence_json.hpp>

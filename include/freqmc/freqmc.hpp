@@ -38,9 +38,9 @@
 #include "freqmc/integrands/callable.hpp"
 #include "freqmc/integrands/disk.hpp"
 #include "freqmc/integrands/gaussian.hpp"
+#include "freqmc/integrands/random_families.hpp"
 #include "freqmc/integrands/separable.hpp"
 #include "freqmc/integrands/step.hpp"
-#include "freqmc/integrands/sweep_families.hpp"
 #include "freqmc/integrands/trigonometric.hpp"
 
 #include "freqmc/spectrum/direct.hpp"
@@ -48,5 +48,5 @@
 #include "freqmc/analysis/aliasing.hpp"
 #include "freqmc/analysis/convergence.hpp"
 #include "freqmc/analysis/power.hpp"
-#include "freqmc/analysis/sweep_prediction.hpp"
+#include "freqmc/analysis/spectral_mse.hpp"
 #include "freqmc/analysis/variance.hpp"

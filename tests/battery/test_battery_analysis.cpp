@@ -13,7 +13,7 @@
 #include <freqmc/analysis/aliasing.hpp>
 #include <freqmc/analysis/convergence.hpp>
 #include <freqmc/analysis/power.hpp>
-#include <freqmc/analysis/sweep_prediction.hpp>
+#include <freqmc/analysis/spectral_mse.hpp>
 #include <freqmc/analysis/variance.hpp>
 #include <freqmc/core/statistics.hpp>
 #include <freqmc/integrands/disk.hpp>

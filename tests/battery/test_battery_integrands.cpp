@@ -10,8 +10,8 @@
 // oracle.hpp), identities such as Σ_k f̂(k) e^{2πik·c} = f(c), or invariants.
 #include <freqmc/fft.hpp>
 #include <freqmc/freqmc.hpp>
+#include <freqmc/integrands/random_families.hpp>
 #include <freqmc/integrands/sampled.hpp>
-#include <freqmc/integrands/sweep_families.hpp>
 
 #include "battery/battery.hpp"
 #include "battery/extremes.hpp"
@@ -503,7 +503,7 @@ TEST_CASE("integrand battery: callables and sampled integrands", "[battery][inte
 }
 
 TEST_CASE("integrand battery: sweep families", "[battery][integrands]") {
-  battery::Run run("integrands/sweep_families");
+  battery::Run run("integrands/random_families");
   using integrands::BilinearRamp;
   using integrands::HalfPlane;
   const Point<2> center(0.5, 0.5);

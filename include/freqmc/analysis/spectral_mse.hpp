@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// freqmc/analysis/sweep_prediction.hpp — the spectral side of a sweep: the mean
+// freqmc/analysis/spectral_mse.hpp — the spectral side of a sweep: the mean
 // squared error a sampler's expected power spectrum predicts for an integrand (or a
 // random family of integrands), to set beside the measured one (convergence.hpp).
 //

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// freqmc/integrands/sweep_families.hpp — the random integrand families of sampling
+// freqmc/integrands/random_families.hpp — the random integrand families of sampling
 // papers' integration tests (half-planes, anisotropic Gaussians, disks, bilinear
 // ramps), each member with a closed-form integral, drawn by (seed, index) so that a
 // sweep can average an error over many members.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Random integrand families for sweeps (integrands/sweep_families.hpp): integrals and
+// Random integrand families for sweeps (integrands/random_families.hpp): integrals and
 // Fourier coefficients against independent long-double references, Parseval, and the
 // families' determinism and distributions.
 //
@@ -14,7 +14,7 @@
 // z-tests of means: each is two-sided at |z| ≤ 4.1 (p = 4.1e-5 each, 17 × 4.1e-5 =
 // 7e-4 < 1e-3), the chance that a correct implementation fails for a seed drawn at random.
 #include <freqmc/freqmc.hpp>
-#include <freqmc/integrands/sweep_families.hpp>
+#include <freqmc/integrands/random_families.hpp>
 
 #include <Eigen/Eigenvalues>  // the reference solver
 
