@@ -111,7 +111,9 @@ if(PROJECT_IS_TOP_LEVEL)
       set(FREQMC_DOCS_NOT_YET_CHECKED
         "${PROJECT_SOURCE_DIR}/include/freqmc/integrands/random_families.hpp"
         "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/spectral_mse.hpp"
-        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/convergence.hpp")
+        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/rate_fit.hpp"
+        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/sweep.hpp"
+        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/sweep_result.hpp")
       list(JOIN FREQMC_DOCS_NOT_YET_CHECKED "\" \"" docs_excluded)
       file(WRITE "${PROJECT_BINARY_DIR}/Doxyfile.docs-check"
         "@INCLUDE = \"${PROJECT_BINARY_DIR}/Doxyfile.docs\"\n"

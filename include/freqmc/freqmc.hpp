@@ -46,7 +46,9 @@
 #include "freqmc/spectrum/direct.hpp"
 
 #include "freqmc/analysis/aliasing.hpp"
-#include "freqmc/analysis/convergence.hpp"
 #include "freqmc/analysis/power.hpp"
+#include "freqmc/analysis/rate_fit.hpp"
 #include "freqmc/analysis/spectral_mse.hpp"
+#include "freqmc/analysis/sweep.hpp"
+#include "freqmc/analysis/sweep_result.hpp"
 #include "freqmc/analysis/variance.hpp"

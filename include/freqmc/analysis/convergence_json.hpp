@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // freqmc/analysis/convergence_json.hpp — sweep results as JSON, through nlohmann-json
-// (CMake target freqmc::json). Kept apart from convergence.hpp and freqmc.hpp, so that
+// (CMake target freqmc::json). Kept apart from sweep_result.hpp and freqmc.hpp, so that
 // code which does not read or write sweeps does not compile nlohmann/json.hpp.
 //
 //   {"cells": [
@@ -33,7 +33,7 @@
 #include <utility>
 #include <vector>
 
-#include "freqmc/analysis/convergence.hpp"
+#include "freqmc/analysis/sweep_result.hpp"
 #include "freqmc/core/error.hpp"
 
 namespace freqmc {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // freqmc/analysis/spectral_mse.hpp — the spectral side of a sweep: the mean
 // squared error a sampler's expected power spectrum predicts for an integrand (or a
-// random family of integrands), to set beside the measured one (convergence.hpp).
+// random family of integrands), to set beside the measured one (sweep.hpp).
 //
 // For a stationary pattern with Ŝ(0) = 1 (uniform weights 1/N; randomly shifted
 // patterns, Poisson, Poisson disk) the error is Σ_{k≠0} f̂(k) conj Ŝ(k), its mean is 0

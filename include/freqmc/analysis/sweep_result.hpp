@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: MIT
+// freqmc/analysis/sweep_result.hpp — the results of a variance sweep: for every cell
+// (sampler, integrand, N), the error I_N − I of each realization r.
+//
+// Statistics are computed from the errors in realization order, so a sweep split into
+// realization ranges (shards, in as many processes or machines) and merged gives the
+// same bits as one run: merging concatenates and sorts, it never adds floating-point
+// partial sums. Results serialize to JSON through freqmc/analysis/convergence_json.hpp
+// (target freqmc::json, nlohmann-json; not included here, so that this header stays
+// light). The rate of a (sampler, integrand) pair is fitted by rate_fit.hpp.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "freqmc/analysis/rate_fit.hpp"
+#include "freqmc/core/error.hpp"
+#include "freqmc/core/statistics.hpp"
+
+namespace freqmc {
+namespace detail {
+
+/// Sweep names become JSON strings, plot labels and benchmark names: non-empty, valid
+/// UTF-8, and no quote, backslash or control character.
+inline void check_sweep_name(const std::string& name) {
+  if (name.empty()) fail("a sweep's sampler and integrand names must not be empty");
+  for (const char c : name)
+    if (c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      fail("sweep name \"", name, "\" holds a quote, backslash or control character");
+  // UTF-8 (RFC 3629): a lead byte and its continuations, shortest form, no surrogates,
+  // at most U+10FFFF.
+  for (std::size_t i = 0; i < name.size();) {
+    const auto byte = [&](std::size_t j) { return j < name.size() ? static_cast<unsigned char>(name[j]) : 0u; };
+    const unsigned lead = byte(i);
+    const int extra = lead < 0x80 ? 0 : lead >= 0xC2 && lead <= 0xDF ? 1 : lead >= 0xE0 && lead <= 0xEF ? 2
+                                                     : lead >= 0xF0 && lead <= 0xF4 ? 3 : -1;
+    bool valid = extra >= 0;
+    for (int j = 1; valid && j <= extra; ++j) valid = (byte(i + static_cast<std::size_t>(j)) & 0xC0) == 0x80;
+    if (valid && extra >= 2) {
+      const unsigned second = byte(i + 1);
+      valid = !(lead == 0xE0 && second < 0xA0) && !(lead == 0xED && second >= 0xA0) && !(lead == 0xF0 && second < 0x90) &&
+              !(lead == 0xF4 && second >= 0x90);
+    }
+    if (!valid) fail("sweep name \"", name, "\" is not valid UTF-8 (byte ", i, ")");
+    i += static_cast<std::size_t>(extra) + 1;
+  }
+}
+
+/// A cell's invariants: as many errors as realizations, realizations strictly
+/// increasing, finite errors and a finite time ≥ 0. `where` names the cell.
+template <class Cell>
+void check_sweep_cell(const Cell& c, const std::string& where) {
+  if (c.errors.size() != c.realizations.size())
+    fail(where, " has ", c.realizations.size(), " realizations but ", c.errors.size(), " errors");
+  for (std::size_t i = 1; i < c.realizations.size(); ++i)
+    if (!(c.realizations[i - 1] < c.realizations[i]))
+      fail(where, ": realizations[", i, "] = ", c.realizations[i], " after ", c.realizations[i - 1],
+           ": realizations must increase strictly");
+  for (std::size_t i = 0; i < c.errors.size(); ++i)
+    if (!std::isfinite(c.errors[i])) fail(where, ": errors[", i, "] = ", c.errors[i], " is not finite");
+  if (!(c.seconds >= 0.0 && std::isfinite(c.seconds))) fail(where, ": seconds = ", c.seconds, " must be finite and ≥ 0");
+}
+
+}  // namespace detail
+
+/// One cell of a sweep: the errors of its realizations, in increasing realization.
+struct SweepCell {
+  std::string sampler, integrand;
+  std::uint64_t N = 0;
+  std::vector<std::uint64_t> realizations;
+  std::vector<double> errors;
+  double seconds = 0;  // generation and evaluation of its estimates, summed over shards (not
+                       // part of the bit-for-bit equality of shards: times differ run to run)
+
+  /// The moments of the errors, accumulated in realization order.
+  RunningMoments moments() const {
+    RunningMoments m;
+    for (double e : errors) m.add(e);
+    return m;
+  }
+  /// Mean squared error (bias² + variance) and its standard error.
+  double mse() const {
+    double s = 0;
+    for (double e : errors) s += e * e;
+    return errors.empty() ? 0.0 : s / static_cast<double>(errors.size());
+  }
+  double mse_standard_error() const {
+    if (errors.size() < 2) return HUGE_VAL;
+    RunningMoments squares;
+    try {
+      for (double e : errors) squares.add(e * e);
+    } catch (const invalid_argument& e) {
+      detail::rethrow_with(e, "the squared errors of ", describe());
+    }
+    return squares.standard_error();
+  }
+  bool same_key(const SweepCell& o) const { return sampler == o.sampler && integrand == o.integrand && N == o.N; }
+  /// "cell (sampler × integrand, N = …)", for messages.
+  std::string describe() const {
+    return "cell (" + sampler + " × " + integrand + ", N = " + std::to_string(N) + ")";
+  }
+};
+
+/// The results of a sweep or of a shard: cells sorted by (sampler, integrand, N).
+class SweepResult {
+ public:
+  std::vector<SweepCell> cells;
+
+  /// Merges another shard: cells of the same key concatenate their realizations
+  /// (which must not overlap), new cells are added. Exact: the result equals the
+  /// sweep run in one piece. Refuses cells that break a cell's invariants (as many
+  /// errors as realizations, realizations increasing, finite values) and leaves this
+  /// result as it was when it refuses.
+  void merge(const SweepResult& other) {
+    for (std::size_t i = 0; i < other.cells.size(); ++i)
+      detail::check_sweep_cell(other.cells[i], "the merged shard's " + other.cells[i].describe());
+    std::vector<SweepCell> merged = cells;
+    for (std::size_t i = 0; i < merged.size(); ++i) detail::check_sweep_cell(merged[i], merged[i].describe());
+    for (const SweepCell& c : other.cells) {
+      auto it = std::find_if(merged.begin(), merged.end(), [&](const SweepCell& d) { return d.same_key(c); });
+      if (it == merged.end()) {
+        merged.push_back(c);
+        continue;
+      }
+      std::vector<std::pair<std::uint64_t, double>> all;
+      for (std::size_t i = 0; i < it->errors.size(); ++i) all.emplace_back(it->realizations[i], it->errors[i]);
+      for (std::size_t i = 0; i < c.errors.size(); ++i) all.emplace_back(c.realizations[i], c.errors[i]);
+      std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (std::size_t i = 1; i < all.size(); ++i)
+        if (all[i].first == all[i - 1].first)
+          detail::fail("merging sweep shards that share realization ", all[i].first, " of ", c.sampler, " × ",
+                       c.integrand, " at N = ", c.N);
+      it->realizations.clear();
+      it->errors.clear();
+      for (const auto& [r, e] : all) it->realizations.push_back(r), it->errors.push_back(e);
+      it->seconds += c.seconds;
+    }
+    sort(merged);
+    for (std::size_t i = 1; i < merged.size(); ++i)
+      if (merged[i].same_key(merged[i - 1])) detail::fail("merging sweep results that hold ", merged[i].describe(), " twice");
+    cells = std::move(merged);
+  }
+
+  /// The cell of a key, or null.
+  const SweepCell* find(const std::string& sampler, const std::string& integrand, std::uint64_t N) const {
+    for (const SweepCell& c : cells)
+      if (c.sampler == sampler && c.integrand == integrand && c.N == N) return &c;
+    return nullptr;
+  }
+
+  /// The rate of a (sampler, integrand) pair from its variances at N ≥ N_min.
+  RateFit rate(const std::string& sampler, const std::string& integrand, std::uint64_t N_min = 0,
+               double confidence = 0.95) const {
+    std::vector<double> n, v, se;
+    for (const SweepCell& c : cells)
+      if (c.sampler == sampler && c.integrand == integrand && c.N >= N_min) {
+        const RunningMoments m = c.moments();
+        n.push_back(static_cast<double>(c.N));
+        v.push_back(m.variance());
+        se.push_back(m.variance_standard_error());
+      }
+    if (n.empty()) detail::fail("rate: no cell of sampler \"", sampler, "\" × integrand \"", integrand, "\" at N ≥ ", N_min);
+    try {
+      return fit_rate(n, v, se, confidence);
+    } catch (const invalid_argument& e) {
+      detail::rethrow_with(e, "rate of ", sampler, " × ", integrand);
+    }
+  }
+
+  void sort() { sort(cells); }
+
+ private:
+  static void sort(std::vector<SweepCell>& cells) {
+    std::sort(cells.begin(), cells.end(), [](const SweepCell& a, const SweepCell& b) {
+      return std::tie(a.sampler, a.integrand, a.N) < std::tie(b.sampler, b.integrand, b.N);
+    });
+  }
+};
+
+}  // namespace freqmc
