@@ -14,6 +14,16 @@
 #include <cstddef>
 
 namespace freqmc {
+namespace detail {
+
+/// The Neumaier step: the rounding error of t = s + x (t the sum as rounded), exactly,
+/// whatever the operands' order (Fast2Sum on the larger operand), for finite s, x and t:
+/// what every compensated accumulator of the library adds to its correction.
+inline double sum_rounding_error(double s, double x, double t) noexcept {
+  return std::abs(s) >= std::abs(x) ? (s - t) + x : (x - t) + s;
+}
+
+}  // namespace detail
 
 /// A sum of doubles by Neumaier's compensated summation: the running sum and the sum
 /// of its rounding errors, kept apart.
@@ -33,7 +43,7 @@ class CompensatedSum {
     // t overflows or an operand is infinite there is no rounding error to keep (the
     // formula would give ∞ − ∞ = NaN): the sum is then ±∞ or NaN as in plain IEEE
     // arithmetic.
-    const double e = std::abs(sum_) >= std::abs(x) ? (sum_ - t) + x : (x - t) + sum_;
+    const double e = detail::sum_rounding_error(sum_, x, t);
     correction_ += std::isfinite(t) ? e : 0.0;
     sum_ = t;
   }

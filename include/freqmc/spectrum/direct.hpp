@@ -127,7 +127,7 @@ class CompensatedArray {
     const std::size_t n = sum_.size();
     for (std::size_t i = 0; i < n; ++i) {
       const double t = s[i] + x[i];
-      c[i] += std::abs(s[i]) >= std::abs(x[i]) ? (s[i] - t) + x[i] : (x[i] - t) + s[i];
+      c[i] += sum_rounding_error(s[i], x[i], t);
       s[i] = t;
     }
   }

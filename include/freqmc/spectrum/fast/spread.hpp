@@ -202,7 +202,7 @@ void merge_footprint(const Footprint& f, const SpreadLayout<Dim>& layout, double
       const std::int64_t start = r * row + (Dim == 3 ? y * P : 0) + f.x0, end = start + (f.x1 - f.x0);
       for (std::int64_t c = start; c < end; ++c) {
         const double s = sum[c], x = chunk[c], t = s + x;
-        correction[c] += std::abs(s) >= std::abs(x) ? (s - t) + x : (x - t) + s;
+        correction[c] += sum_rounding_error(s, x, t);
         sum[c] = t;
         chunk[c] = 0.0;
       }
