@@ -36,12 +36,12 @@
 #include <complex>
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <vector>
 
 #include "freqmc/core/concepts.hpp"
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
+#include "freqmc/core/parallel.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/phase.hpp"
 #include "freqmc/core/summation.hpp"
@@ -235,8 +235,7 @@ CompensatedArray grid_products(const View& pattern, const WeightScale& weights, 
   check_allocation(g.total(), 2 * sizeof(double) * (segments + 1), "the direct evaluator's accumulators");
 
   std::vector<CompensatedArray> partial(segments, CompensatedArray(g.total()));
-  // An exception must not leave an OpenMP region: the first one is kept and rethrown.
-  std::exception_ptr error;
+  FirstException error;
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(dynamic, 1)
 #endif
@@ -246,13 +245,10 @@ CompensatedArray grid_products(const View& pattern, const WeightScale& weights, 
       accumulate_grid_products<Dim>(pattern, weights, g, seg * chunks / segments, (seg + 1) * chunks / segments,
                                     partial[seg]);
     } catch (...) {
-#if defined(_OPENMP)
-#pragma omp critical(freqmc_direct_error)
-#endif
-      if (!error) error = std::current_exception();
+      error.capture();
     }
   }
-  if (error) std::rethrow_exception(error);
+  error.rethrow();
   for (std::size_t s = 1; s < segments; ++s) partial[0].merge(partial[s]);
   return std::move(partial[0]);
 }

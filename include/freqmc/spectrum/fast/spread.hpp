@@ -10,7 +10,6 @@
 #include <complex>
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <limits>
 #include <map>
 #include <memory>
@@ -18,6 +17,7 @@
 #include <tuple>
 #include <vector>
 
+#include "freqmc/core/parallel.hpp"
 #include "freqmc/core/summation.hpp"
 #include "freqmc/spectrum/fast/bucket_sort.hpp"
 #include "freqmc/spectrum/fftw.hpp"
@@ -219,7 +219,7 @@ void spread_all(const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout, c
   const std::int64_t reach = 1 + (W + SpreadLayout<Dim>::rows_per_bucket - 1) / SpreadLayout<Dim>::rows_per_bucket;
   const std::int64_t overlap = Dim == 3 ? reach * reach * reach : reach;
   buffers.resize(static_cast<std::size_t>(slabs));
-  std::exception_ptr error;
+  FirstException error;
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(dynamic, 1)
 #endif
@@ -257,13 +257,10 @@ void spread_all(const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout, c
       }
       for (std::size_t c = 0; c < cells; ++c) buffer[c] += correction[c];
     } catch (...) {
-#if defined(_OPENMP)
-#pragma omp critical(freqmc_fast_error)
-#endif
-      if (!error) error = std::current_exception();
+      error.capture();
     }
   }
-  if (error) std::rethrow_exception(error);
+  error.rethrow();
   fold_all<Dim>(buffers, layout, grid);
 }
 
