@@ -57,6 +57,14 @@ inline void check_pattern_size(std::size_t N, int dim, std::size_t extra_bytes, 
   check_allocation(N, (static_cast<std::size_t>(dim) + 1) * sizeof(double) + extra_bytes, what);
 }
 
+/// Refuses dimensions [first, first + dim) of a sequence of `available` dimensions (no
+/// wrap-around); `sequence` names it in the message ("the Sobol' sequence").
+inline void check_dimension_range(unsigned first, int dim, std::uint64_t available, const char* sequence) {
+  if (std::uint64_t{first} + static_cast<std::uint64_t>(dim) > available)
+    fail(sequence, " has ", available, " dimensions; dimensions ", first, " … ",
+         std::uint64_t{first} + static_cast<std::uint64_t>(dim) - 1, " were asked for");
+}
+
 /// Refuses N values of one random stream (N ≤ 2^40 = RandomStream::max_index + 1).
 inline void check_stream_count(std::size_t N, const char* what) {
   if (static_cast<std::uint64_t>(N) > RandomStream::max_index + 1)

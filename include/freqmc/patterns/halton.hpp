@@ -48,9 +48,7 @@ struct Halton {
   ///         d = first_dimension + j, randomized.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
     detail::check_enum(randomization, 3, "the Halton randomization");
-    if (first_dimension > detail::kHaltonDimensions - static_cast<unsigned>(Dim))
-      detail::fail("the Halton sequence has ", detail::kHaltonDimensions, " dimensions; dimensions ", first_dimension,
-                   " … ", std::uint64_t{first_dimension} + Dim - 1, " were asked for");
+    detail::check_dimension_range(first_dimension, Dim, detail::kHaltonDimensions, "the Halton sequence");
     detail::check_pattern_size(N, Dim, 0, "a Halton pattern");
     PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));
     const std::uint64_t key = detail::pixel_seed(seed, realization);

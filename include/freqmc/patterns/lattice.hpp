@@ -313,9 +313,7 @@ struct LatticeSequence {
   ///      (throws freqmc::invalid_argument).
   /// @return x_i = frac(φ_2(i)·z + Δ), points 0 … N − 1, weights 1/N.
   SamplingPattern<Dim> operator()(std::size_t N, std::uint64_t realization = 0) const {
-    if (first_dimension > detail::kLatticeSequenceDimensions - static_cast<unsigned>(Dim))
-      detail::fail("the lattice sequence has ", detail::kLatticeSequenceDimensions, " dimensions; dimensions ",
-                   first_dimension, " … ", std::uint64_t{first_dimension} + Dim - 1, " were asked for");
+    detail::check_dimension_range(first_dimension, Dim, detail::kLatticeSequenceDimensions, "the lattice sequence");
     detail::check_pattern_size(N, Dim, 0, "a lattice sequence");
     const std::uint64_t base = detail::pixel_seed(seed, realization);
     PointMatrix<Dim> points(Dim, static_cast<Eigen::Index>(N));

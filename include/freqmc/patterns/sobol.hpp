@@ -94,9 +94,8 @@ struct Sobol {
     detail::check_enum(randomization, 4, "the Sobol' randomization");
     if (static_cast<std::uint64_t>(N) > max_points) detail::fail("the Sobol' sequence has 2^32 points; N = ", N, " asked for more");
     detail::check_pattern_size(N, Dim, 0, "a Sobol' pattern");
-    if (first_dimension > static_cast<unsigned>(detail::kSobolDimensions - Dim))  // no wrap-around
-      detail::fail("the Sobol' sequence has ", detail::kSobolDimensions, " dimensions; dimensions ", first_dimension,
-                   " … ", std::uint64_t{first_dimension} + Dim - 1, " were asked for");
+    detail::check_dimension_range(first_dimension, Dim, static_cast<std::uint64_t>(detail::kSobolDimensions),
+                                  "the Sobol' sequence");
   }
 };
 
