@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "nets.hpp"
+
 using namespace freqmc;
 
 namespace {
@@ -53,22 +55,6 @@ std::string one_per_cell(std::size_t first, std::size_t count, std::size_t cells
   }
   for (std::size_t c = 0; c < cells; ++c)
     if (owner[c] == SIZE_MAX) return "cell " + std::to_string(c) + " is empty";
-  return "";
-}
-
-/// Points [first, first + 2^m) form a (0, m, 2)-net in base 2: each elementary interval
-/// [a/2^i, (a+1)/2^i) × [b/2^(m−i), (b+1)/2^(m−i)), i = 0 … m, holds exactly one point.
-/// Returns "" or what failed.
-std::string net_failure(const SamplingPattern<2>& p, std::size_t first, int m) {
-  const std::size_t count = std::size_t{1} << m;
-  for (int i = 0; i <= m; ++i) {
-    const std::uint64_t cx = std::uint64_t{1} << i, cy = std::uint64_t{1} << (m - i);
-    const std::string f = one_per_cell(first, count, count, [&](std::size_t q) {
-      return static_cast<std::size_t>(exact_stratum(p.coordinate(1, q), cy) * cx + exact_stratum(p.coordinate(0, q), cx));
-    });
-    if (!f.empty()) return "block [" + std::to_string(first) + ", +2^" + std::to_string(m) + "), shape 2^" +
-                           std::to_string(i) + " x 2^" + std::to_string(m - i) + ": " + f;
-  }
   return "";
 }
 
@@ -201,12 +187,12 @@ TEST_CASE("PMJ02 prefixes of 2^m points have one point in every elementary inter
     const auto p = patterns::PMJ02{21}(std::size_t{1} << top, r);
     for (int m = 0; m <= top; ++m) {
       INFO("realization " << r << ", prefix 2^" << m);
-      REQUIRE(net_failure(p, 0, m) == "");
+      REQUIRE(nets::net_failure(p, 0, m) == "");
     }
   }
   // A non-power-of-two N: its power-of-two prefixes are nets too.
   const auto q = patterns::PMJ02{21}(3000, 7);
-  for (int m = 0; m <= 11; ++m) REQUIRE(net_failure(q, 0, m) == "");
+  for (int m = 0; m <= 11; ++m) REQUIRE(nets::net_failure(q, 0, m) == "");
 }
 
 TEST_CASE("every aligned block of 2^m PMJ02 points has one point in every elementary interval", "[pmj02]") {
@@ -219,7 +205,7 @@ TEST_CASE("every aligned block of 2^m PMJ02 points has one point in every elemen
     for (int m = 0; m < top; ++m)
       for (std::size_t first = 0; first < p.size(); first += std::size_t{1} << m) {
         INFO("realization " << r);
-        REQUIRE(net_failure(p, first, m) == "");
+        REQUIRE(nets::net_failure(p, first, m) == "");
       }
   }
 }
@@ -248,7 +234,7 @@ TEST_CASE("PMJ prefixes are stratified in 1-D and in square or 2-to-1 grids", "[
     // PMJ is not a (0,2)-sequence: some elementary interval of the 2^8 prefix holds two
     // points (the net check above can fail). Its 1-D and square strata are random, so
     // a net happens with negligible probability.
-    CHECK(net_failure(p, 0, 8) != "");
+    CHECK(nets::net_failure(p, 0, 8) != "");
   }
 }
 

@@ -22,6 +22,8 @@
 #include <string>
 #include <utility>
 
+#include "nets.hpp"
+
 using namespace freqmc;
 using namespace freqmc::samplers;
 
@@ -170,18 +172,7 @@ TEST_CASE("pattern generators are the samplers' pixels under the one seeding fun
   // The shuffle maps the first 2^m indices onto an aligned block of 2^m, so the
   // pattern's first 1024 points are still a (0, 10, 2)-net: one point in every
   // elementary interval 2^-a × 2^-(10−a).
-  const auto net = patterns::Sobol<2>{3}(1024, 9);
-  for (int a = 0; a <= 10; ++a) {
-    std::vector<int> count(1024, 0);
-    for (std::size_t i = 0; i < 1024; ++i) {
-      const auto cx = static_cast<std::size_t>(std::ldexp(net.point(i)(0), a));
-      const auto cy = static_cast<std::size_t>(std::ldexp(net.point(i)(1), 10 - a));
-      ++count[(cx << (10 - a)) | cy];
-    }
-    bool one_each = true;
-    for (const int c : count) one_each = one_each && c == 1;
-    CHECK(one_each);
-  }
+  CHECK(nets::net_failure(patterns::Sobol<2>{3}(1024, 9), 0, 10) == "");
 }
 
 TEST_CASE("a sampler is a pattern generator of its pixels: analyses take it directly", "[bridge]") {

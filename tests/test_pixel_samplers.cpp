@@ -19,6 +19,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "nets.hpp"
+
 using namespace freqmc;
 using namespace freqmc::samplers;
 
@@ -33,24 +35,6 @@ SamplingPattern<2> pixel_pattern(const Sampler& s, Pixel p, std::uint32_t first,
     x(1, i) = s.value(p, first + i, d + 1);
   }
   return SamplingPattern<2>(std::move(x));
-}
-
-// True when the points form a (0, m, 2)-net in base 2, N = 2^m: one point in every
-// elementary interval 2^-a × 2^-(m−a).
-bool is_net(const SamplingPattern<2>& p) {
-  const std::size_t n = p.size();
-  int m = 0;
-  while ((std::size_t{1} << m) < n) ++m;
-  if ((std::size_t{1} << m) != n) return false;
-  for (int a = 0; a <= m; ++a) {
-    std::vector<char> seen(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto cx = static_cast<std::size_t>(std::ldexp(p.point(i)(0), a));
-      const auto cy = static_cast<std::size_t>(std::ldexp(p.point(i)(1), m - a));
-      if (seen[(cx << (m - a)) | cy]++) return false;
-    }
-  }
-  return true;
 }
 
 // The Pearson correlation of the estimation errors of horizontally neighbouring pixels
@@ -103,7 +87,7 @@ TEST_CASE("every pair of a Sobol pixel is a (0 2)-sequence: its aligned blocks a
           for (std::uint32_t block = 0; block < 3; ++block) {
             INFO("decorrelation " << static_cast<int>(d) << ", pixel " << p.key << ", pair " << pair << ", m " << m
                                   << ", block " << block);
-            CHECK(is_net(pixel_pattern(s, p, block << m, 1u << m, 2 * pair)));
+            CHECK(nets::is_net(pixel_pattern(s, p, block << m, 1u << m, 2 * pair)));
           }
         }
   // PMJ02 through its shared table, shuffled and scrambled per pixel and pair.
@@ -113,18 +97,18 @@ TEST_CASE("every pair of a Sobol pixel is a (0 2)-sequence: its aligned blocks a
         const Pmj02Sampler s(3, d, 10);
         for (std::uint32_t block = 0; block < 3; ++block) {
           INFO("PMJ02, decorrelation " << static_cast<int>(d) << ", pair " << pair << ", m " << m << ", block " << block);
-          CHECK(is_net(pixel_pattern(s, Pixel::at(6, 1), block << m, 1u << m, 2 * pair)));
+          CHECK(nets::is_net(pixel_pattern(s, Pixel::at(6, 1), block << m, 1u << m, 2 * pair)));
         }
       }
   // The exact Owen scramble and the digital shift keep it as well.
-  CHECK(is_net(pixel_pattern(BasicSobolSampler<patterns::SobolRandomization::owen>(5), Pixel::at(3, 4), 256, 256, 2)));
-  CHECK(is_net(pixel_pattern(BasicSobolSampler<patterns::SobolRandomization::digital_shift>(5), Pixel::at(3, 4), 0, 512, 4)));
+  CHECK(nets::is_net(pixel_pattern(BasicSobolSampler<patterns::SobolRandomization::owen>(5), Pixel::at(3, 4), 256, 256, 2)));
+  CHECK(nets::is_net(pixel_pattern(BasicSobolSampler<patterns::SobolRandomization::digital_shift>(5), Pixel::at(3, 4), 0, 512, 4)));
   // Without randomization the sampler is the plain sequence (dimensions 2 and 3 are not
   // a (0, 2)-sequence: the check can fail).
   const BasicSobolSampler<patterns::SobolRandomization::none> plain;
   CHECK(plain.value(Pixel::at(9, 9), 1000, 1023) == std::ldexp(static_cast<double>(0x1E400000u), -32));
   bool all_nets = true;
-  for (int m = 1; m <= 10; ++m) all_nets = all_nets && is_net(pixel_pattern(plain, Pixel{}, 0, 1u << m, 2));
+  for (int m = 1; m <= 10; ++m) all_nets = all_nets && nets::is_net(pixel_pattern(plain, Pixel{}, 0, 1u << m, 2));
   CHECK_FALSE(all_nets);
 }
 
@@ -142,7 +126,7 @@ TEST_CASE("z-order pixels of a quadtree node together hold one net", "[samplers]
             x(1, k) = z.value(p, i, 1);
           }
       INFO("side " << side << ", corner " << corner.first << ", " << corner.second);
-      CHECK(is_net(SamplingPattern<2>(std::move(x))));
+      CHECK(nets::is_net(SamplingPattern<2>(std::move(x))));
     }
   // The same over PMJ02's table of 2^12 samples: tiles of 2^8 pixels.
   const ZOrder<Pmj02Sampler> zp(Pmj02Sampler(8, Decorrelation::scramble, 12), 16, 99);
@@ -154,10 +138,10 @@ TEST_CASE("z-order pixels of a quadtree node together hold one net", "[samplers]
         xp(0, kp) = zp.value(Pixel::at(12 + dx, 4 + dy), i, 2);
         xp(1, kp) = zp.value(Pixel::at(12 + dx, 4 + dy), i, 3);
       }
-  CHECK(is_net(SamplingPattern<2>(std::move(xp))));
+  CHECK(nets::is_net(SamplingPattern<2>(std::move(xp))));
   // Each pixel's own 16 samples are a net too, and pixels in different tiles (2^28
   // pixels apart along the curve) do not share samples.
-  CHECK(is_net(pixel_pattern(z, Pixel::at(5, 6), 0, 16, 2)));
+  CHECK(nets::is_net(pixel_pattern(z, Pixel::at(5, 6), 0, 16, 2)));
   CHECK(z.value(Pixel::at(5, 6), 3, 0) != z.value(Pixel::at(5 + (1u << 14), 6), 3, 0));
   CHECK(z.value(Pixel::at(5, 6), 3, 0) != z.value(Pixel::at(5, 6 + (1u << 14)), 3, 0));
 }

@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "nets.hpp"
+
 using namespace freqmc;
 using patterns::Sobol;
 using patterns::SobolRandomization;
@@ -20,27 +22,6 @@ namespace {
 
 constexpr std::array<SobolRandomization, 4> kAll = {SobolRandomization::none, SobolRandomization::digital_shift,
                                                     SobolRandomization::owen, SobolRandomization::owen_fast};
-
-// The 32-bit digits of a coordinate made by fraction_from_bits.
-std::uint32_t digits(double x) { return static_cast<std::uint32_t>(std::ldexp(x, 32)); }
-
-// True when each aligned block of 2^m points of axes (0, 1) holds one point in every
-// elementary interval 2^-a × 2^-(m−a), a = 0 … m: a (0, m, 2)-net.
-bool blocks_are_nets(const SamplingPattern<2>& p, int m) {
-  const std::size_t block = std::size_t{1} << m;
-  for (std::size_t first = 0; first + block <= p.size(); first += block)
-    for (int a = 0; a <= m; ++a) {
-      std::vector<int> count(block, 0);
-      for (std::size_t i = first; i < first + block; ++i) {
-        // The top a digits of x and the top m − a of y (64-bit shifts: a may be 0).
-        const std::uint64_t x = std::uint64_t{digits(p.point(i)(0))} >> (32 - a);
-        const std::uint64_t y = std::uint64_t{digits(p.point(i)(1))} >> (32 - (m - a));
-        const std::size_t cell = static_cast<std::size_t>((x << (m - a)) | y);
-        if (++count[cell] > 1) return false;
-      }
-    }
-  return true;
-}
 
 }  // namespace
 
@@ -98,7 +79,7 @@ TEST_CASE("every Sobol dimension is a 1-D net and dimensions 0 and 1 a (0 2)-seq
       const auto p = Sobol<2>{2024, r}(std::size_t{1} << 14, realization);
       for (int m = 1; m <= 12; ++m) {
         INFO("randomization " << static_cast<int>(r) << ", realization " << realization << ", m = " << m);
-        CHECK(blocks_are_nets(p, m));
+        CHECK(nets::blocks_are_nets(p, m));
       }
     }
   // A pair that is not a (0, 2)-sequence fails the check (it can fail): dimensions 0 and
@@ -108,7 +89,7 @@ TEST_CASE("every Sobol dimension is a 1-D net and dimensions 0 and 1 a (0 2)-seq
   xz.row(0) = q.points().row(0);
   xz.row(1) = q.points().row(2);
   bool all_nets = true;
-  for (int m = 1; m <= 12; ++m) all_nets = all_nets && blocks_are_nets(SamplingPattern<2>(xz), m);
+  for (int m = 1; m <= 12; ++m) all_nets = all_nets && nets::blocks_are_nets(SamplingPattern<2>(xz), m);
   CHECK_FALSE(all_nets);
 }
 

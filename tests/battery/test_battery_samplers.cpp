@@ -25,6 +25,7 @@ void battery_precondition_failed(const char* condition) { freqmc::detail::fail("
 #include <freqmc/samplers/stratified.hpp>
 
 #include "battery/battery.hpp"
+#include "nets.hpp"
 
 #include <algorithm>
 #include <climits>
@@ -65,21 +66,6 @@ std::vector<std::pair<double, double>> pairs(const Sampler& s, Pixel pixel, std:
 bool in_unit_square(const std::vector<std::pair<double, double>>& p) {
   for (const auto& [x, y] : p)
     if (!(x >= 0.0 && x < 1.0 && y >= 0.0 && y < 1.0)) return false;
-  return true;
-}
-
-/// 2^m pairs: a (0, m, 2)-net in base 2 (x·2^a is exact: a power of two).
-bool is_net(const std::vector<std::pair<double, double>>& p) {
-  int m = 0;
-  while ((std::size_t{1} << m) < p.size()) ++m;
-  if ((std::size_t{1} << m) != p.size() || !in_unit_square(p)) return false;
-  for (int a = 0; a <= m; ++a) {
-    std::vector<char> seen(p.size(), 0);
-    for (const auto& [x, y] : p) {
-      const auto cell = (static_cast<std::size_t>(std::ldexp(y, m - a)) << a) | static_cast<std::size_t>(std::ldexp(x, a));
-      if (seen[cell]++) return false;
-    }
-  }
   return true;
 }
 
@@ -286,23 +272,23 @@ TEST_CASE("battery samplers: pixels at the 32-bit limits and extreme seeds keep 
       const std::string s = std::string(d == Decorrelation::shared ? ", shared" : ", scramble") + ", seed " + std::to_string(seed);
       run.holds("Owen-fast Sobol' pixel at the corner: samples 0 … 255 and 256 … 511 are nets" + s, [&] {
         const SobolSampler x(seed, d);
-        return is_net(pairs(x, kCorner, 0, 256, 0)) && is_net(pairs(x, kCorner, 256, 256, kU32Max - 1));
+        return nets::is_net(pairs(x, kCorner, 0, 256, 0)) && nets::is_net(pairs(x, kCorner, 256, 256, kU32Max - 1));
       });
       run.holds("Owen Sobol' pixel at the corner: nets" + s, [&] {
         const BasicSobolSampler<SR::owen> x(seed, d);
-        return is_net(pairs(x, kCorner, 0, 128, 0)) && is_net(pairs(x, kCorner, 128, 128, kU32Max - 1));
+        return nets::is_net(pairs(x, kCorner, 0, 128, 0)) && nets::is_net(pairs(x, kCorner, 128, 128, kU32Max - 1));
       });
       run.holds("digital-shift Sobol' pixel at the corner: nets" + s, [&] {
         const BasicSobolSampler<SR::digital_shift> x(seed, d);
-        return is_net(pairs(x, kCorner, 0, 256, 0)) && is_net(pairs(x, kCorner, 512, 256, kU32Max - 1));
+        return nets::is_net(pairs(x, kCorner, 0, 256, 0)) && nets::is_net(pairs(x, kCorner, 512, 256, kU32Max - 1));
       });
       run.holds("PMJ02 pixel at the corner: samples 0 … 1023 and 512 … 767 are nets" + s, [&] {
         const Pmj02Sampler x(seed, d, 10);
-        return is_net(pairs(x, kCorner, 0, 1024, 0)) && is_net(pairs(x, kCorner, 512, 256, kU32Max - 1));
+        return nets::is_net(pairs(x, kCorner, 0, 1024, 0)) && nets::is_net(pairs(x, kCorner, 512, 256, kU32Max - 1));
       });
     }
   run.holds("plain Sobol' sampler: samples 0 … 255 of dimensions (0, 1) are a net", [] {
-    return is_net(pairs(BasicSobolSampler<SR::none>(), kCorner, 0, 256, 0));
+    return nets::is_net(pairs(BasicSobolSampler<SR::none>(), kCorner, 0, 256, 0));
   });
   for (const std::uint64_t seed : {std::uint64_t{0}, kU64Max}) {
     const std::string s = ", seed " + std::to_string(seed);
@@ -342,10 +328,10 @@ TEST_CASE("battery samplers: pixels at the 32-bit limits and extreme seeds keep 
   for (const std::uint64_t seed : {std::uint64_t{0}, kU64Max}) {
     const std::string s = ", seed " + std::to_string(seed);
     run.holds("z-order 2 × 2 node at the corner, 4 samples each: one (0, 4, 2)-net" + s, [&] {
-      return is_net(corner_node(ZOrder<SobolSampler>(SobolSampler(seed), 4, seed)));
+      return nets::is_net(corner_node(ZOrder<SobolSampler>(SobolSampler(seed), 4, seed)));
     });
     run.holds("z-order over PMJ02: 2 × 2 node at the corner, 16 samples each, one (0, 6, 2)-net" + s, [&] {
-      return is_net(corner_node(ZOrder<Pmj02Sampler>(Pmj02Sampler(seed), 16, seed)));
+      return nets::is_net(corner_node(ZOrder<Pmj02Sampler>(Pmj02Sampler(seed), 16, seed)));
     });
   }
   run.report();
