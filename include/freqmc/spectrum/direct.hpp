@@ -190,9 +190,8 @@ void accumulate_grid_products(const View& pattern, const WeightScale& weights, c
   std::vector<double> x(static_cast<std::size_t>(Dim) * B), w(B), scale(B), rc(B), rs(B);
   std::array<std::vector<double>, std::size_t{F}> table;
   for (std::size_t f = 0; f < F; ++f) table[f].resize(static_cast<std::size_t>(2 * g.count[f]) * B);
-  RowMajorMatrix weighted;
+  std::vector<double> weighted(static_cast<std::size_t>(2 * g.count[0]) * B);  // rows × depth, row-major
   std::vector<double> products(g.total());
-  using Table = Eigen::Map<const RowMajorMatrix, Eigen::Unaligned, Eigen::OuterStride<>>;
 
   const auto rows = static_cast<Eigen::Index>(g.rows()), cols = static_cast<Eigen::Index>(g.cols());
   for (std::size_t chunk = first; chunk < last; ++chunk) {
@@ -205,7 +204,6 @@ void accumulate_grid_products(const View& pattern, const WeightScale& weights, c
       trig_table(&x[static_cast<std::size_t>(g.axis[f]) * B], b, g.step[f], g.count[f], table[f].data(), B,
                  rc.data(), rs.data(), GridFactors<Dim>::anchor);
 
-    const Table row_table(table[0].data(), rows, depth, Eigen::OuterStride<>(static_cast<Eigen::Index>(B)));
     for (std::size_t o = 0; o < g.outer(); ++o) {
       // Weights times the rows of the outer factors selected by o.
       std::copy(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(b), scale.begin());
@@ -216,8 +214,8 @@ void accumulate_grid_products(const View& pattern, const WeightScale& weights, c
         const double* const t = table[f].data() + r * B;
         for (std::size_t i = 0; i < b; ++i) scale[i] *= t[i];
       }
-      const Eigen::Map<const Eigen::RowVectorXd> s(scale.data(), depth);
-      weighted = row_table.array().rowwise() * s.array();
+      for (std::size_t r = 0; r < static_cast<std::size_t>(rows); ++r)
+        for (std::size_t i = 0; i < b; ++i) weighted[r * b + i] = table[0][r * B + i] * scale[i];
       serial_product_transposed(rows, cols, depth, weighted.data(), depth, table[1].data(),
                                 static_cast<Eigen::Index>(B), products.data() + o * g.block());
     }
