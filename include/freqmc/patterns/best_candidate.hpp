@@ -89,7 +89,13 @@ std::uint64_t binomial(std::uint64_t n, std::uint64_t a, std::uint64_t A, Random
 /// (equal areas), uniformly in it. Bins whose bounds lie below the best candidate so
 /// far cannot hold the winner and are never drawn: the cost of a point is that of the
 /// bins above the best and of the candidates falling in them.
+///
+/// A template (Dim is 2), so that it is compiled only in programs that draw
+/// best-candidate patterns, not in every includer.
+template <int Dim>
 class BestCandidateBuilder {
+  static_assert(Dim == 2, "freqmc: best-candidate sampling is implemented in 2 dimensions");
+
  public:
   using Point = Coordinates<2>;
 
@@ -481,7 +487,7 @@ struct BestCandidate {
     // At most 64 cells of 29 bytes per point (16 per point, up to 4 times more right
     // after the grid grows), and the point itself.
     detail::check_allocation(N, 64 * 29 + 24, "a best-candidate pattern");
-    detail::BestCandidateBuilder builder(candidates_per_point, RandomStream(seed, realization, 0, StreamDomain::pattern));
+    detail::BestCandidateBuilder<Dim> builder(candidates_per_point, RandomStream(seed, realization, 0, StreamDomain::pattern));
     builder.grow_to(N);
     return SamplingPattern<Dim>(detail::to_matrix<2>(builder.points(), N));
   }
