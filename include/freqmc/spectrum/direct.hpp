@@ -36,12 +36,12 @@
 #include <complex>
 #include <cstddef>
 #include <cstdint>
-#include <exception>
 #include <vector>
 
 #include "freqmc/core/concepts.hpp"
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/frequency.hpp"
+#include "freqmc/core/parallel.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/phase.hpp"
 #include "freqmc/core/summation.hpp"
@@ -64,25 +64,26 @@ using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 /// would split the product over omp_get_max_threads() (or Eigen::setNbThreads())
 /// threads when it is not inside an active parallel region, and block the depth
 /// differently for each count; the sums would then change their order, and their bits,
-/// with the caller's thread settings.
-inline void serial_product_transposed(Eigen::Index rows, Eigen::Index cols, Eigen::Index depth, const double* lhs,
-                                      Eigen::Index lhs_stride, const double* rhs, Eigen::Index rhs_stride,
-                                      double* res) {
+/// with the caller's thread settings. A template (Scalar is double), so that the GEMM
+/// kernel is instantiated only in programs that compute a direct spectrum.
+template <class Scalar>
+void serial_product_transposed(Eigen::Index rows, Eigen::Index cols, Eigen::Index depth, const Scalar* lhs,
+                               Eigen::Index lhs_stride, const Scalar* rhs, Eigen::Index rhs_stride, Scalar* res) {
   using Eigen::ColMajor;
   using Eigen::Dynamic;
   using Eigen::RowMajor;
-  std::fill(res, res + rows * cols, 0.0);  // the kernel adds to res
-  Eigen::internal::gemm_blocking_space<ColMajor, double, double, Dynamic, Dynamic, Dynamic, 1, false> blocking(
+  std::fill(res, res + rows * cols, Scalar(0));  // the kernel adds to res
+  Eigen::internal::gemm_blocking_space<ColMajor, Scalar, Scalar, Dynamic, Dynamic, Dynamic, 1, false> blocking(
       rows, cols, depth, 1, true);
   // rhsᵀ is depth × cols column-major with leading dimension rhs_stride.
 #if EIGEN_VERSION_AT_LEAST(3, 3, 90)
-  Eigen::internal::general_matrix_matrix_product<Eigen::Index, double, RowMajor, false, double, ColMajor, false,
+  Eigen::internal::general_matrix_matrix_product<Eigen::Index, Scalar, RowMajor, false, Scalar, ColMajor, false,
                                                  ColMajor, 1>::run(rows, cols, depth, lhs, lhs_stride, rhs, rhs_stride,
-                                                                   res, 1, rows, 1.0, blocking);
+                                                                   res, 1, rows, Scalar(1), blocking);
 #else
-  Eigen::internal::general_matrix_matrix_product<Eigen::Index, double, RowMajor, false, double, ColMajor, false,
+  Eigen::internal::general_matrix_matrix_product<Eigen::Index, Scalar, RowMajor, false, Scalar, ColMajor, false,
                                                  ColMajor>::run(rows, cols, depth, lhs, lhs_stride, rhs, rhs_stride, res,
-                                                                rows, 1.0, blocking);
+                                                                rows, Scalar(1), blocking);
 #endif
 }
 
@@ -126,7 +127,7 @@ class CompensatedArray {
     const std::size_t n = sum_.size();
     for (std::size_t i = 0; i < n; ++i) {
       const double t = s[i] + x[i];
-      c[i] += std::abs(s[i]) >= std::abs(x[i]) ? (s[i] - t) + x[i] : (x[i] - t) + s[i];
+      c[i] += sum_rounding_error(s[i], x[i], t);
       s[i] = t;
     }
   }
@@ -189,9 +190,8 @@ void accumulate_grid_products(const View& pattern, const WeightScale& weights, c
   std::vector<double> x(static_cast<std::size_t>(Dim) * B), w(B), scale(B), rc(B), rs(B);
   std::array<std::vector<double>, std::size_t{F}> table;
   for (std::size_t f = 0; f < F; ++f) table[f].resize(static_cast<std::size_t>(2 * g.count[f]) * B);
-  RowMajorMatrix weighted;
+  std::vector<double> weighted(static_cast<std::size_t>(2 * g.count[0]) * B);  // rows × depth, row-major
   std::vector<double> products(g.total());
-  using Table = Eigen::Map<const RowMajorMatrix, Eigen::Unaligned, Eigen::OuterStride<>>;
 
   const auto rows = static_cast<Eigen::Index>(g.rows()), cols = static_cast<Eigen::Index>(g.cols());
   for (std::size_t chunk = first; chunk < last; ++chunk) {
@@ -204,7 +204,6 @@ void accumulate_grid_products(const View& pattern, const WeightScale& weights, c
       trig_table(&x[static_cast<std::size_t>(g.axis[f]) * B], b, g.step[f], g.count[f], table[f].data(), B,
                  rc.data(), rs.data(), GridFactors<Dim>::anchor);
 
-    const Table row_table(table[0].data(), rows, depth, Eigen::OuterStride<>(static_cast<Eigen::Index>(B)));
     for (std::size_t o = 0; o < g.outer(); ++o) {
       // Weights times the rows of the outer factors selected by o.
       std::copy(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(b), scale.begin());
@@ -215,8 +214,8 @@ void accumulate_grid_products(const View& pattern, const WeightScale& weights, c
         const double* const t = table[f].data() + r * B;
         for (std::size_t i = 0; i < b; ++i) scale[i] *= t[i];
       }
-      const Eigen::Map<const Eigen::RowVectorXd> s(scale.data(), depth);
-      weighted = row_table.array().rowwise() * s.array();
+      for (std::size_t r = 0; r < static_cast<std::size_t>(rows); ++r)
+        for (std::size_t i = 0; i < b; ++i) weighted[r * b + i] = table[0][r * B + i] * scale[i];
       serial_product_transposed(rows, cols, depth, weighted.data(), depth, table[1].data(),
                                 static_cast<Eigen::Index>(B), products.data() + o * g.block());
     }
@@ -234,8 +233,7 @@ CompensatedArray grid_products(const View& pattern, const WeightScale& weights, 
   check_allocation(g.total(), 2 * sizeof(double) * (segments + 1), "the direct evaluator's accumulators");
 
   std::vector<CompensatedArray> partial(segments, CompensatedArray(g.total()));
-  // An exception must not leave an OpenMP region: the first one is kept and rethrown.
-  std::exception_ptr error;
+  FirstException error;
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(dynamic, 1)
 #endif
@@ -245,13 +243,10 @@ CompensatedArray grid_products(const View& pattern, const WeightScale& weights, 
       accumulate_grid_products<Dim>(pattern, weights, g, seg * chunks / segments, (seg + 1) * chunks / segments,
                                     partial[seg]);
     } catch (...) {
-#if defined(_OPENMP)
-#pragma omp critical(freqmc_direct_error)
-#endif
-      if (!error) error = std::current_exception();
+      error.capture();
     }
   }
-  if (error) std::rethrow_exception(error);
+  error.rethrow();
   for (std::size_t s = 1; s < segments; ++s) partial[0].merge(partial[s]);
   return std::move(partial[0]);
 }
