@@ -22,12 +22,21 @@ namespace freqmc {
 
 /// A power law Var ≈ c·N^−α fitted on log–log axes.
 struct RateFit {
+  /// The rate α: minus the fitted slope of log v on log N.
   double alpha = 0;            // the rate
+  /// The half-width z·SE(α̂) of α's confidence interval (fit_rate).
   double alpha_error = 0;      // half-width of its confidence interval
+  /// The natural log of the prefactor c: the fitted line's intercept.
   double log_c = 0;            // log of the prefactor c (natural log)
+  /// χ²/dof, dof = points − 2: the scatter about the line relative to the points' errors.
   double chi2_per_dof = 0;     // scatter about the line relative to the points' errors
+  /// The confidence level of the interval.
   double confidence = 0.95;
+  /// The number of points the fit used.
   std::size_t points = 0;
+  /// Whether a rate lies in the confidence interval.
+  /// @param a a rate.
+  /// @return |a − alpha| ≤ alpha_error.
   bool contains(double a) const noexcept { return std::abs(a - alpha) <= alpha_error; }
 };
 
@@ -36,6 +45,21 @@ struct RateFit {
 /// ≥ 0 (+∞ allowed); the fit uses the points with v_i > 0 and finite se_i > 0 (a cell
 /// integrated exactly, or with too few realizations for an error, carries no weight),
 /// and needs at least 3 of them.
+/// @param N the numbers of points N_i.
+/// @param v the values v_i (variances).
+/// @param se their standard errors se_i.
+/// @param confidence the confidence level of α's interval.
+/// @pre N, v and se of the same length (throws freqmc::invalid_argument).
+/// @pre 0 < confidence < 1 and 1 − confidence ≥ 1e-300 (throws freqmc::invalid_argument).
+/// @pre every N_i finite and > 0, every v_i finite and ≥ 0, every se_i ≥ 0 (throws
+///      freqmc::invalid_argument, naming i).
+/// @pre at least 3 points with v_i > 0 and se_i/v_i finite and > 0, not all of the same N
+///      (throws freqmc::invalid_argument).
+/// @return the fit over those points, x_i = log N_i, y_i = log v_i, σ_i = se_i/v_i:
+///         alpha = −slope and log_c = intercept of the weighted line, chi2_per_dof =
+///         Σ_i (r_i/σ_i)²/(points − 2) for the residuals r_i, and alpha_error = z·SE(α̂),
+///         z = normal_quantile(1 − confidence), SE(α̂)² = max(1, χ²/dof)/Σ_i (x_i − x̄)²/σ_i²
+///         (x̄ the weighted mean).
 inline RateFit fit_rate(const std::vector<double>& N, const std::vector<double>& v, const std::vector<double>& se,
                         double confidence = 0.95) {
   if (N.size() != v.size() || N.size() != se.size())

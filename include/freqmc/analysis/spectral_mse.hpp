@@ -28,6 +28,13 @@
 namespace freqmc {
 
 /// |f̂(k)|² on a grid.
+/// @tparam F an integrand with coefficient(k) (a static_assert says so).
+/// @param f the integrand.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @pre integrand_spectrum()'s preconditions, and the power spectrum fits in memory
+///      (throws freqmc::invalid_argument).
+/// @pre every |f̂(k)|² finite (throws freqmc::invalid_argument, naming k).
+/// @return |f̂(k)|² on the grid.
 template <class F, int Dim = F::dimension>
 PowerSpectrum<Dim> integrand_power(const F& f, const FrequencyGrid<Dim>& grid) {
   const Spectrum<Dim> fk = integrand_spectrum(f, grid);
@@ -42,11 +49,28 @@ PowerSpectrum<Dim> integrand_power(const F& f, const FrequencyGrid<Dim>& grid) {
 
 /// The mean of |f̂_r(k)|² over members r ∈ [first, first + count) of a random family,
 /// and the mean of ‖f_r‖² (for the tail), when the members know it.
+/// @tparam Dim the dimension.
 template <int Dim>
 struct FamilyPower {
+  /// The mean of |f̂_r(k)|² over the members.
   PowerSpectrum<Dim> power;
+  /// The mean of ‖f_r‖² = ∫f_r², or −1 when the members have no squared_norm().
   double squared_norm = -1;  // < 0: unknown
 };
+/// The mean of |f̂_r(k)|² over members r ∈ [first, first + count) of a random family,
+/// and that of ∫f_r² when the members have squared_norm() (has_squared_norm_v).
+/// @tparam Family a callable, family(r) the member r: an integrand with coefficient(k).
+/// @param family the family.
+/// @param grid the frequencies ‖k‖∞ ≤ K.
+/// @param first the first member.
+/// @param count the number of members.
+/// @pre count ≥ 1 and first + count ≤ 2^64 − 1 (throws freqmc::invalid_argument).
+/// @pre the power spectrum fits in memory (throws freqmc::invalid_argument).
+/// @pre for each member r, family(r)'s and integrand_power()'s preconditions, and its
+///      squared_norm(), where the members have one, finite and ≥ 0 (throws
+///      freqmc::invalid_argument, naming r).
+/// @return power = Σ_r |f̂_r(k)|²/count; squared_norm = Σ_r ∫f_r²/count, or −1 when the
+///         members have no squared_norm().
 template <class Family, int Dim = std::decay_t<decltype(std::declval<const Family&>()(std::uint64_t{}))>::dimension>
 FamilyPower<Dim> family_power(const Family& family, const FrequencyGrid<Dim>& grid, std::uint64_t first,
                               std::uint64_t count) {
@@ -76,13 +100,32 @@ FamilyPower<Dim> family_power(const Family& family, const FrequencyGrid<Dim>& gr
 /// part Σ_{0<‖k‖∞≤K} F(k)·E P(k)/N, its standard error from the expected power's
 /// (realizations independent of those it is compared with), and the white tail.
 struct SpectralPrediction {
+  /// Σ_{0<‖k‖∞≤K} F(k)·E P(k)/N.
   double band = 0;           // over the grid
+  /// The standard error of `band` from E P's estimate, √(2 Σ_{0<‖k‖∞≤K} (F(k)·SE_k/N)²)
+  /// with SE_k the standard error of E P(k) (the 2 for the correlated ± pairs); +∞ from
+  /// one realization.
   double band_error = 0;     // standard error of `band` from E P's estimate (+∞ from one realization)
+  /// The white tail max(0, ‖f‖² − Σ_{‖k‖∞≤K} F(k))/N; 0 when ‖f‖² is unknown.
   double tail = 0;           // (‖f‖² − Σ F)/N, 0 when ‖f‖² is unknown
+  /// @return the predicted mean squared error, band + tail.
   double mse() const noexcept { return band + tail; }
 };
 /// Refuses N = 0, an expected power without realizations, grids that differ, a NaN
 /// squared norm (< 0 means unknown) and integrand powers that are not finite and ≥ 0.
+/// @tparam Dim the dimension.
+/// @param pattern the sampler's expected power spectrum E P(k).
+/// @param N the number of points of the sampler's patterns.
+/// @param integrand F(k): |f̂(k)|² (integrand_power) or its mean over a family
+///        (family_power).
+/// @param squared_norm ‖f‖² = ∫f² for the tail, or < 0 when unknown (then no tail).
+/// @pre pattern and integrand on the same grid, N ≥ 1, pattern.realizations() ≥ 1,
+///      squared_norm neither NaN nor +∞, and every F(k) finite and ≥ 0 (throws
+///      freqmc::invalid_argument).
+/// @return band = Σ_{0<‖k‖∞≤K} F(k)·m_k/N, band_error = √(2 Σ_{0<‖k‖∞≤K} (F(k)·s_k/N)²)
+///         (+∞ from one realization) and tail = max(0, squared_norm − Σ_{‖k‖∞≤K} F(k))/N
+///         (0 for squared_norm < 0), m_k = pattern.mean(k) and s_k =
+///         pattern.standard_error(k).
 template <int Dim>
 SpectralPrediction spectral_mse(const ExpectedPower<Dim>& pattern, std::size_t N, const PowerSpectrum<Dim>& integrand,
                                 double squared_norm = -1) {

@@ -28,31 +28,53 @@
 namespace freqmc {
 
 /// A sampler of a sweep: a name and a generator (N, realization) → pattern.
+/// @tparam Dim the dimension.
 template <int Dim>
 struct SweepSampler {
+  /// The sampler's name (run_sweep checks it: non-empty, valid UTF-8, no quote, backslash
+  /// or control character, unique among the samplers).
   std::string name;
+  /// draw(N, r): the N-point pattern of realization r.
   std::function<SamplingPattern<Dim>(std::size_t, std::uint64_t)> draw;
 };
 
 /// An integrand of a sweep: a name and the error of a pattern for realization r
 /// (a fixed integrand ignores r; a random family integrates its member r).
+/// @tparam Dim the dimension.
 template <int Dim>
 struct SweepIntegrand {
+  /// The integrand's name (run_sweep checks it: non-empty, valid UTF-8, no quote,
+  /// backslash or control character, unique among the integrands).
   std::string name;
+  /// error(pattern, r): the error I_N − I of the pattern in realization r.
   std::function<double(const SamplingPattern<Dim>&, std::uint64_t)> error;
 };
 
+/// A sampler from a pattern generator, copied into `draw`: draw(N, r) = generator(N, r).
+/// @tparam Generator a pattern generator G(N, realization) with a `dimension`.
+/// @param name the sampler's name.
+/// @param generator the generator.
+/// @return the sampler {name, draw}.
 template <class Generator>
 SweepSampler<Generator::dimension> sweep_sampler(std::string name, Generator generator) {
   return {std::move(name), [generator](std::size_t N, std::uint64_t r) { return generator(N, r); }};
 }
 /// A fixed integrand, which must know its integral.
+/// @tparam F an integrand with integral() (static_asserts say so).
+/// @param name the integrand's name.
+/// @param f the integrand, copied.
+/// @return the integrand {name, error}, error(p, r) = integration_error(p, f) for every r.
 template <class F>
 SweepIntegrand<F::dimension> sweep_integrand(std::string name, F f) {
   detail::require_integral<F>();
   return {std::move(name), [f](const SamplingPattern<F::dimension>& p, std::uint64_t) { return integration_error(p, f); }};
 }
 /// A random family: `family(r)` is the member integrated in realization r.
+/// @tparam Family a callable, family(r) an integrand with integral() (static_asserts say so
+///         of the integrand).
+/// @param name the family's name.
+/// @param family the family, copied.
+/// @return the integrand {name, error}, error(p, r) = integration_error(p, family(r)).
 template <class Family>
 auto sweep_family(std::string name, Family family) {
   using F = std::decay_t<decltype(family(std::uint64_t{}))>;
@@ -70,6 +92,27 @@ auto sweep_family(std::string name, Family family) {
 /// 2^64 − 1, and results that would not fit in memory. An error that is not finite is
 /// refused, naming the sampler, integrand, N and realization; so is any refusal from
 /// the sampler or the integrand (the context is put in front of its message).
+/// @tparam Dim the dimension.
+/// @param samplers the samplers.
+/// @param integrands the integrands (fixed ones and random families).
+/// @param Ns the numbers of points N.
+/// @param first the first realization.
+/// @param count the number of realizations.
+/// @param progress where the progress lines go, or null for none.
+/// @pre samplers, integrands and Ns not empty (throws freqmc::invalid_argument).
+/// @pre count ≥ 1 and first + count ≤ 2^64 − 1 (throws freqmc::invalid_argument).
+/// @pre every name non-empty, valid UTF-8 without a quote, backslash or control
+///      character, and unique among the samplers and among the integrands; every draw and
+///      every error function not empty (throws freqmc::invalid_argument).
+/// @pre every N ≥ 1, within size_t and unique (throws freqmc::invalid_argument).
+/// @pre a realization index and an error for each of count × samplers × integrands × Ns
+///      fit in the address space and in this machine's memory (throws
+///      freqmc::invalid_argument).
+/// @pre every draw(N, r) and error(pattern, r) succeeds, and every error is finite
+///      (throws freqmc::invalid_argument, naming the sampler, integrand, N and realization).
+/// @return a cell per (sampler, integrand, N) with the errors of realizations first …
+///         first + count − 1, sorted by (sampler, integrand, N); a cell's seconds are the
+///         generation of its patterns and its own integrand's evaluations.
 template <int Dim>
 SweepResult run_sweep(const std::vector<SweepSampler<Dim>>& samplers, const std::vector<SweepIntegrand<Dim>>& integrands,
                       const std::vector<std::uint64_t>& Ns, std::uint64_t first, std::uint64_t count,

@@ -71,25 +71,42 @@ void check_sweep_cell(const Cell& c, const std::string& where) {
 
 /// One cell of a sweep: the errors of its realizations, in increasing realization.
 struct SweepCell {
+  /// @{
+  /// The names of the cell's sampler and integrand.
   std::string sampler, integrand;
+  /// @}
+  /// The number of points of the cell's patterns.
   std::uint64_t N = 0;
+  /// The realizations r, strictly increasing.
   std::vector<std::uint64_t> realizations;
+  /// errors[i] = I_N − I in realization realizations[i].
   std::vector<double> errors;
+  /// The seconds its estimates took (its patterns' generation and its integrand's
+  /// evaluations), summed over shards.
   double seconds = 0;  // generation and evaluation of its estimates, summed over shards (not
                        // part of the bit-for-bit equality of shards: times differ run to run)
 
   /// The moments of the errors, accumulated in realization order.
+  /// @pre RunningMoments::add()'s preconditions for every error (throws
+  ///      freqmc::invalid_argument).
+  /// @return the moments.
   RunningMoments moments() const {
     RunningMoments m;
     for (double e : errors) m.add(e);
     return m;
   }
   /// Mean squared error (bias² + variance) and its standard error.
+  /// @return Σ_i errors[i]²/n over the n errors; 0 for none.
   double mse() const {
     double s = 0;
     for (double e : errors) s += e * e;
     return errors.empty() ? 0.0 : s / static_cast<double>(errors.size());
   }
+  /// The standard error of mse(): that of the mean of the squared errors.
+  /// @pre RunningMoments::add()'s preconditions for every squared error (throws
+  ///      freqmc::invalid_argument, naming the cell).
+  /// @return RunningMoments::standard_error() of the errors[i]²; +∞ for fewer than two
+  ///         errors.
   double mse_standard_error() const {
     if (errors.size() < 2) return HUGE_VAL;
     RunningMoments squares;
@@ -100,8 +117,12 @@ struct SweepCell {
     }
     return squares.standard_error();
   }
+  /// Whether two cells have the same key (sampler, integrand, N).
+  /// @param o the other cell.
+  /// @return sampler, integrand and N equal.
   bool same_key(const SweepCell& o) const { return sampler == o.sampler && integrand == o.integrand && N == o.N; }
   /// "cell (sampler × integrand, N = …)", for messages.
+  /// @return "cell (" + sampler + " × " + integrand + ", N = " + N + ")".
   std::string describe() const {
     return "cell (" + sampler + " × " + integrand + ", N = " + std::to_string(N) + ")";
   }
@@ -110,6 +131,7 @@ struct SweepCell {
 /// The results of a sweep or of a shard: cells sorted by (sampler, integrand, N).
 class SweepResult {
  public:
+  /// The cells; run_sweep(), merge() and sort() leave them sorted by (sampler, integrand, N).
   std::vector<SweepCell> cells;
 
   /// Merges another shard: cells of the same key concatenate their realizations
@@ -117,6 +139,12 @@ class SweepResult {
   /// sweep run in one piece. Refuses cells that break a cell's invariants (as many
   /// errors as realizations, realizations increasing, finite values) and leaves this
   /// result as it was when it refuses.
+  /// @param other another shard.
+  /// @pre every cell of both results has as many errors as realizations, realizations
+  ///      strictly increasing, finite errors and a finite time ≥ 0 (throws
+  ///      freqmc::invalid_argument, this result unchanged).
+  /// @pre cells of the same key share no realization, and this result holds no key twice
+  ///      (throws freqmc::invalid_argument, this result unchanged).
   void merge(const SweepResult& other) {
     for (std::size_t i = 0; i < other.cells.size(); ++i)
       detail::check_sweep_cell(other.cells[i], "the merged shard's " + other.cells[i].describe());
@@ -148,6 +176,10 @@ class SweepResult {
   }
 
   /// The cell of a key, or null.
+  /// @param sampler the sampler's name.
+  /// @param integrand the integrand's name.
+  /// @param N the number of points.
+  /// @return the first cell of that key in `cells`, or nullptr.
   const SweepCell* find(const std::string& sampler, const std::string& integrand, std::uint64_t N) const {
     for (const SweepCell& c : cells)
       if (c.sampler == sampler && c.integrand == integrand && c.N == N) return &c;
@@ -155,6 +187,16 @@ class SweepResult {
   }
 
   /// The rate of a (sampler, integrand) pair from its variances at N ≥ N_min.
+  /// @param sampler the sampler's name.
+  /// @param integrand the integrand's name.
+  /// @param N_min the least N fitted.
+  /// @param confidence the confidence level of α's interval.
+  /// @pre some cell of the pair has N ≥ N_min (throws freqmc::invalid_argument).
+  /// @pre each such cell's moments() preconditions (throws freqmc::invalid_argument).
+  /// @pre fit_rate()'s preconditions on their N, variances and variance standard errors
+  ///      (throws freqmc::invalid_argument, naming the pair).
+  /// @return fit_rate(N, RunningMoments::variance(), RunningMoments::variance_standard_error(),
+  ///         confidence) over those cells' moments().
   RateFit rate(const std::string& sampler, const std::string& integrand, std::uint64_t N_min = 0,
                double confidence = 0.95) const {
     std::vector<double> n, v, se;
@@ -173,6 +215,7 @@ class SweepResult {
     }
   }
 
+  /// Sorts the cells by (sampler, integrand, N).
   void sort() { sort(cells); }
 
  private:

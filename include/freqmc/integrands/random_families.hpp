@@ -171,6 +171,7 @@ namespace integrands {
 /// closed-form Fourier coefficients. No tail_bound: Σ|f̂(k)| diverges.
 class HalfPlane {
  public:
+  /// The dimension, 2.
   static constexpr int dimension = 2;
 
   /// The half-plane on the side of `normal` (any finite non-zero vector, subnormal to
@@ -179,6 +180,9 @@ class HalfPlane {
   /// point, inside the square or not: a line that misses the square gives I = 0 or
   /// I = 1; a point far from the square, |p| ≫ 1, places the line within a few units
   /// of 2^-53·|p|₁).
+  /// @param normal the normal n: the half-plane is the side it points to.
+  /// @param point a point p of the boundary line.
+  /// @pre normal and point finite, and normal ≠ 0 (throws freqmc::invalid_argument).
   HalfPlane(const Point<2>& normal, const Point<2>& point) : point_(point) {
     if (!std::isfinite(normal[0]) || !std::isfinite(normal[1])) detail::fail("half-plane normal (", normal[0], ", ", normal[1], ") is not finite");
     if (!std::isfinite(point[0]) || !std::isfinite(point[1])) detail::fail("half-plane point (", point[0], ", ", point[1], ") is not finite");
@@ -194,32 +198,51 @@ class HalfPlane {
   }
 
   /// The half-plane with unit normal (cos θ, sin θ), θ in radians, through `point`.
+  /// @param theta the angle θ of the normal, in radians.
+  /// @param point a point p of the boundary line.
+  /// @pre θ finite, and point finite (throws freqmc::invalid_argument).
+  /// @return HalfPlane((cos θ, sin θ), point).
   static HalfPlane with_angle(double theta, const Point<2>& point) {
     if (!std::isfinite(theta)) detail::fail("half-plane angle ", theta, " is not finite");
     return HalfPlane(Point<2>(std::cos(theta), std::sin(theta)), point);
   }
 
   /// f(x), periodic: x is reduced to [0, 1)² first (x itself there).
+  /// @param x the point.
+  /// @return 1 where n·(x − p) ≥ 0 for x reduced to [0, 1)², else 0.
   double operator()(const Point<2>& x) const noexcept {
     const double x0 = detail::wrap_unit(x[0]), x1 = detail::wrap_unit(x[1]);
     return std::fma(normal_[0], x0 - point_[0], normal_[1] * (x1 - point_[1])) >= 0.0 ? 1.0 : 0.0;
   }
   /// The area of the polygon the half-plane cuts from the unit square.
+  /// @return I = area(P), by the shoelace formula over a fan from vertex 0 (compensated).
   double integral() const noexcept { return area_; }
+  /// @return ∫ f² = I.
   double squared_norm() const noexcept { return area_; }  // an indicator
   /// ∫_P e^{−2πik·x} dx, P the polygon: the coefficient of the periodized indicator.
   /// For ‖k‖∞ ≤ 2^48.
+  /// @param k the frequency.
+  /// @pre ‖k‖∞ ≤ 2^48 (throws freqmc::invalid_argument).
+  /// @return (i / (2π|k|²)) Σ_e (k_x Δ_y − k_y Δ_x) sinc(k·Δ) e^{−2πik·m} over the edges e
+  ///         of P (the header comment); I at k = 0, and 0 when P is empty.
   std::complex<double> coefficient(const Frequency<2>& k) const {
     detail::check_coefficient_frequency<2>(k, "half-plane");
     return detail::polygon_coefficient(polygon_, k);
   }
 
   /// The unit normal n.
+  /// @return n.
   const Point<2>& normal() const noexcept { return normal_; }
   /// The point p on the boundary line.
+  /// @return p.
   const Point<2>& point() const noexcept { return point_; }
   /// The vertices of the polygon, counter-clockwise (0 when it is empty, 3 to 5 otherwise).
+  /// @return the number of vertices of P.
   int vertex_count() const noexcept { return polygon_.count; }
+  /// A vertex of the polygon P.
+  /// @param i the vertex's index, counter-clockwise.
+  /// @pre 0 ≤ i < vertex_count() (throws freqmc::invalid_argument).
+  /// @return vertex i.
   Point<2> vertex(int i) const {
     if (i < 0 || i >= polygon_.count)
       detail::fail("half-plane vertex ", i, " does not exist: the polygon has ", polygon_.count);
@@ -236,10 +259,17 @@ class HalfPlane {
 /// the seams make |f̂(m, 0)| ~ 1/m.
 class BilinearRamp {
  public:
+  /// The dimension, 2.
   static constexpr int dimension = 2;
 
   /// Refuses coefficients that are not finite, or whose values, integral or ∫f²
   /// overflow a double (|a| + |b| + |c| + |d| bounds |f| on the square).
+  /// @param a the constant term.
+  /// @param b the coefficient of x.
+  /// @param c the coefficient of y.
+  /// @param d the coefficient of x y.
+  /// @pre a, b, c, d finite, and |a| + |b| + |c| + |d| and ∫f² finite (throws
+  ///      freqmc::invalid_argument).
   BilinearRamp(double a, double b, double c, double d) : a_(a), b_(b), c_(c), d_(d) {
     if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c) || !std::isfinite(d))
       detail::fail("bilinear ramp coefficients (", a, ", ", b, ", ", c, ", ", d, ") must be finite");
@@ -256,17 +286,24 @@ class BilinearRamp {
   }
 
   /// f(x), periodic: x is reduced to [0, 1)² first (x itself there).
+  /// @param x the point.
+  /// @return a + b x + c y + d x y at (x, y), reduced to [0, 1)² first.
   double operator()(const Point<2>& x) const noexcept {
     const double x0 = detail::wrap_unit(x[0]), x1 = detail::wrap_unit(x[1]);
     return std::fma(std::fma(d_, x0, c_), x1, std::fma(b_, x0, a_));
   }
   /// a + b/2 + c/2 + d/4.
+  /// @return I = A = a + b/2 + c/2 + d/4 (compensated sum).
   double integral() const noexcept { return mean_; }
   /// ∫f² = A² + (B² + C²)/12 + D²/144 in the centered form.
+  /// @return ∫f², with A = a + b/2 + c/2 + d/4, B = b + d/2, C = c + d/2, D = d.
   double squared_norm() const noexcept {
     return mean_ * mean_ + (slope_x_ * slope_x_ + slope_y_ * slope_y_) / 12.0 + d_ * d_ / 144.0;
   }
   /// f̂(k) for every k (no phase: exact at INT64_MIN too).
+  /// @param k the frequency (any).
+  /// @return A at k = 0, B i/(2πk_x) for k_y = 0, C i/(2πk_y) for k_x = 0, and
+  ///         −D/(4π² k_x k_y) otherwise.
   std::complex<double> coefficient(const Frequency<2>& k) const noexcept {
     const double kx = static_cast<double>(k[0]), ky = static_cast<double>(k[1]);
     if (k[0] == 0 && k[1] == 0) return mean_;
@@ -275,9 +312,13 @@ class BilinearRamp {
     return -d_ / (4.0 * detail::pi * detail::pi * kx * ky);
   }
 
+  /// @return a.
   double a() const noexcept { return a_; }
+  /// @return b.
   double b() const noexcept { return b_; }
+  /// @return c.
   double c() const noexcept { return c_; }
+  /// @return d.
   double d() const noexcept { return d_; }
 
  private:
@@ -290,11 +331,18 @@ class BilinearRamp {
 /// at a uniform angle is not the motion-invariant random line: lines are weighted by
 /// the length of their chord.) Stream values 0 (θ in turns), 1 and 2 (p).
 struct RandomHalfPlane {
+  /// The dimension, 2.
   static constexpr int dimension = 2;
+  /// The members' type.
   using Member = HalfPlane;
+  /// The family's seed: member i draws from RandomStream(seed, i, 0x53570001,
+  /// StreamDomain::integrand).
   std::uint64_t seed = 0;
 
   /// Member `index` (≤ 2^48 − 1) of the family.
+  /// @param index the member's index i.
+  /// @pre index ≤ 2^48 − 1 (throws freqmc::invalid_argument).
+  /// @return HalfPlane((cos 2πu₀, sin 2πu₀), (u₁, u₂)), u_j the stream's uniform(j).
   HalfPlane operator()(std::uint64_t index) const {
     const RandomStream s = detail::family_stream("random half-plane", seed, index, detail::kHalfPlaneTag);
     double sine, cosine;
@@ -309,10 +357,16 @@ struct RandomHalfPlane {
 /// over the torus (integrands::Gaussian, which periodizes). Stream values 0 (φ), 1, 2
 /// (σ₁, σ₂), 3, 4 (center).
 struct RandomGaussian {
+  /// The dimension, 2.
   static constexpr int dimension = 2;
+  /// The members' type.
   using Member = Gaussian<2>;
+  /// The family's seed: member i draws from RandomStream(seed, i, 0x53570002,
+  /// StreamDomain::integrand).
   std::uint64_t seed = 0;
+  /// The least standard deviation σ₁ or σ₂.
   double sigma_min = 0.05;
+  /// The largest standard deviation σ₁ or σ₂.
   double sigma_max = 0.3;
 
   /// The largest sigma_max / sigma_min: a rotated covariance of condition number
@@ -326,6 +380,15 @@ struct RandomGaussian {
   /// members (isotropic at either end, diag(sigma_min², sigma_max²)) would be refused
   /// by Gaussian: every member then lies between them (its integral, inverse and
   /// evaluation cost are monotone in σ₁ and σ₂).
+  /// @param index the member's index i.
+  /// @pre 0 < sigma_min ≤ sigma_max < ∞ and sigma_max ≤ max_scale_ratio · sigma_min
+  ///      (throws freqmc::invalid_argument).
+  /// @pre Gaussian accepts the isotropic Gaussians of σ = sigma_min and σ = sigma_max and
+  ///      the covariance diag(sigma_min², sigma_max²) (throws freqmc::invalid_argument).
+  /// @pre index ≤ 2^48 − 1 (throws freqmc::invalid_argument).
+  /// @return Gaussian<2>((u₃, u₄), R(φ) diag(σ₁², σ₂²) R(φ)ᵀ), φ = π u₀,
+  ///         σ_j = min(sigma_max, sigma_min + (sigma_max − sigma_min) u_j) for j = 1, 2,
+  ///         u_j the stream's uniform(j).
   Gaussian<2> operator()(std::uint64_t index) const {
     if (!(sigma_min > 0.0 && sigma_min <= sigma_max && std::isfinite(sigma_max)))
       detail::fail("random Gaussian scales need 0 < sigma_min ≤ sigma_max < ∞; they are [", sigma_min, ", ",
@@ -365,14 +428,27 @@ struct RandomGaussian {
 /// (then it is the same integrand on the square and on the torus). Stream values 0 (r),
 /// 1 and 2 (center).
 struct RandomDisk {
+  /// The dimension, 2.
   static constexpr int dimension = 2;
+  /// The members' type.
   using Member = Disk;
+  /// The family's seed: member i draws from RandomStream(seed, i, 0x53570003,
+  /// StreamDomain::integrand).
   std::uint64_t seed = 0;
+  /// The least radius.
   double radius_min = 0.05;
+  /// The largest radius.
   double radius_max = 0.45;
+  /// Whether the centers are drawn in [r, 1 − r]², so that the disks lie inside the square.
   bool contained = false;
 
   /// Member `index` (≤ 2^48 − 1) of the family.
+  /// @param index the member's index i.
+  /// @pre 0 < radius_min ≤ radius_max < 1/2 (throws freqmc::invalid_argument).
+  /// @pre index ≤ 2^48 − 1 (throws freqmc::invalid_argument).
+  /// @return Disk(c, r), r = min(radius_max, radius_min + (radius_max − radius_min) u₀),
+  ///         c = (u₁, u₂), or when contained c_j = min(1 − r, r + (1 − 2r) u_j); u_j the
+  ///         stream's uniform(j).
   Disk operator()(std::uint64_t index) const {
     if (!(radius_min > 0.0 && radius_min <= radius_max && radius_max < 0.5))
       detail::fail("random disk radii need 0 < radius_min ≤ radius_max < 1/2; they are [", radius_min, ", ",
@@ -389,11 +465,18 @@ struct RandomDisk {
 /// Random bilinear ramps: a, b, c, d independent and uniform on [−1, 1). Stream values
 /// 0 to 3.
 struct RandomBilinearRamp {
+  /// The dimension, 2.
   static constexpr int dimension = 2;
+  /// The members' type.
   using Member = BilinearRamp;
+  /// The family's seed: member i draws from RandomStream(seed, i, 0x53570004,
+  /// StreamDomain::integrand).
   std::uint64_t seed = 0;
 
   /// Member `index` (≤ 2^48 − 1) of the family.
+  /// @param index the member's index i.
+  /// @pre index ≤ 2^48 − 1 (throws freqmc::invalid_argument).
+  /// @return BilinearRamp(2u₀ − 1, 2u₁ − 1, 2u₂ − 1, 2u₃ − 1), u_j the stream's uniform(j).
   BilinearRamp operator()(std::uint64_t index) const {
     const RandomStream s = detail::family_stream("random bilinear ramp", seed, index, detail::kBilinearRampTag);
     auto draw = [&](std::uint64_t i) { return 2.0 * s.uniform(i) - 1.0; };
