@@ -106,19 +106,20 @@ if(PROJECT_IS_TOP_LEVEL)
       COMMENT "The API reference, into ${PROJECT_BINARY_DIR}/docs/html")
     # With the test suite, a test: the reference of the headers, every Doxygen warning an
     # error (an undocumented member, parameter or result), but for the headers named
-    # here, whose comments are not yet in Doxygen form.
+    # here, whose comments are not yet in Doxygen form (none at present: the list is
+    # empty and every header is checked).
     if(FREQMC_BUILD_TESTS)
-      set(FREQMC_DOCS_NOT_YET_CHECKED
-        "${PROJECT_SOURCE_DIR}/include/freqmc/integrands/random_families.hpp"
-        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/spectral_mse.hpp"
-        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/rate_fit.hpp"
-        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/sweep.hpp"
-        "${PROJECT_SOURCE_DIR}/include/freqmc/analysis/sweep_result.hpp")
-      list(JOIN FREQMC_DOCS_NOT_YET_CHECKED "\" \"" docs_excluded)
+      set(FREQMC_DOCS_NOT_YET_CHECKED "")
+      # EXCLUDE names each header quoted; with none, it is empty (not one empty name).
+      set(docs_exclude "")
+      if(NOT FREQMC_DOCS_NOT_YET_CHECKED STREQUAL "")
+        list(JOIN FREQMC_DOCS_NOT_YET_CHECKED "\" \"" docs_excluded)
+        set(docs_exclude " \"${docs_excluded}\"")
+      endif()
       file(WRITE "${PROJECT_BINARY_DIR}/Doxyfile.docs-check"
         "@INCLUDE = \"${PROJECT_BINARY_DIR}/Doxyfile.docs\"\n"
         "INPUT = \"${PROJECT_SOURCE_DIR}/include/freqmc\"\n"
-        "EXCLUDE = \"${docs_excluded}\"\n"
+        "EXCLUDE =${docs_exclude}\n"
         "OUTPUT_DIRECTORY = \"${PROJECT_BINARY_DIR}/docs-check\"\n"
         "USE_MDFILE_AS_MAINPAGE =\n"
         "QUIET = YES\n"
