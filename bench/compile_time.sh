@@ -17,7 +17,8 @@ cat > "$work/samplers.cpp" <<'CPP'
 #include <freqmc/samplers/halton_lattice.hpp>
 #include <freqmc/samplers/pmj02.hpp>
 #include <freqmc/samplers/sobol.hpp>
-#include <freqmc/samplers/stratified.hpp>
+#include <freqmc/samplers/jittered.hpp>
+#include <freqmc/samplers/poisson.hpp>
 int main() { return static_cast<int>(freqmc::samplers::SobolSampler(1).value(freqmc::samplers::Pixel::at(1, 2), 3, 4) * 2); }
 CPP
 printf '#include <freqmc/freqmc.hpp>\nint main() { return 0; }\n' > "$work/freqmc.cpp"

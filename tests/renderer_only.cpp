@@ -8,7 +8,8 @@
 #include <freqmc/samplers/pixel.hpp>
 #include <freqmc/samplers/pmj02.hpp>
 #include <freqmc/samplers/sobol.hpp>
-#include <freqmc/samplers/stratified.hpp>
+#include <freqmc/samplers/jittered.hpp>
+#include <freqmc/samplers/poisson.hpp>
 #include <freqmc/sequences/bits.hpp>
 #include <freqmc/sequences/cell.hpp>
 #include <freqmc/sequences/config.hpp>

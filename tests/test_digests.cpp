@@ -15,7 +15,8 @@
 #include <freqmc/samplers/pixel.hpp>
 #include <freqmc/samplers/pmj02.hpp>
 #include <freqmc/samplers/sobol.hpp>
-#include <freqmc/samplers/stratified.hpp>
+#include <freqmc/samplers/jittered.hpp>
+#include <freqmc/samplers/poisson.hpp>
 
 #include <cstdint>
 #include <cstdio>

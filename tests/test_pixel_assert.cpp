@@ -16,7 +16,8 @@ struct assertion_failed : std::logic_error {
 #include <freqmc/samplers/halton_lattice.hpp>
 #include <freqmc/samplers/pmj02.hpp>
 #include <freqmc/samplers/sobol.hpp>
-#include <freqmc/samplers/stratified.hpp>
+#include <freqmc/samplers/jittered.hpp>
+#include <freqmc/samplers/poisson.hpp>
 
 using namespace freqmc::samplers;
 

@@ -13,7 +13,8 @@
 #include <freqmc/samplers/halton_lattice.hpp>
 #include <freqmc/samplers/pmj02.hpp>
 #include <freqmc/samplers/sobol.hpp>
-#include <freqmc/samplers/stratified.hpp>
+#include <freqmc/samplers/jittered.hpp>
+#include <freqmc/samplers/poisson.hpp>
 
 #include <array>
 #include <cmath>

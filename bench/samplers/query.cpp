@@ -5,7 +5,8 @@
 
 #include <freqmc/samplers/halton_lattice.hpp>
 #include <freqmc/samplers/pmj02.hpp>
-#include <freqmc/samplers/stratified.hpp>
+#include <freqmc/samplers/jittered.hpp>
+#include <freqmc/samplers/poisson.hpp>
 
 #include "query_loop.hpp"
 

@@ -30,10 +30,11 @@
 #include "freqmc/samplers/bridge.hpp"
 #include "freqmc/samplers/contract.hpp"
 #include "freqmc/samplers/halton_lattice.hpp"
+#include "freqmc/samplers/jittered.hpp"
 #include "freqmc/samplers/pixel.hpp"
 #include "freqmc/samplers/pmj02.hpp"
+#include "freqmc/samplers/poisson.hpp"
 #include "freqmc/samplers/sobol.hpp"
-#include "freqmc/samplers/stratified.hpp"
 
 #include "freqmc/integrands/box.hpp"
 #include "freqmc/integrands/callable.hpp"

@@ -24,7 +24,8 @@
 #include <freqmc/patterns/sobol.hpp>
 #include <freqmc/samplers/halton_lattice.hpp>
 #include <freqmc/samplers/sobol.hpp>
-#include <freqmc/samplers/stratified.hpp>
+#include <freqmc/samplers/jittered.hpp>
+#include <freqmc/samplers/poisson.hpp>
 
 #include "battery/battery.hpp"
 

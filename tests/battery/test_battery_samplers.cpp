@@ -22,7 +22,8 @@ void battery_precondition_failed(const char* condition) { freqmc::detail::fail("
 #include <freqmc/samplers/pixel.hpp>
 #include <freqmc/samplers/pmj02.hpp>
 #include <freqmc/samplers/sobol.hpp>
-#include <freqmc/samplers/stratified.hpp>
+#include <freqmc/samplers/jittered.hpp>
+#include <freqmc/samplers/poisson.hpp>
 
 #include "battery/battery.hpp"
 #include "nets.hpp"
