@@ -205,3 +205,28 @@ TEST_CASE("Sobol patterns are reproducible and progressive and refuse what they 
   CHECK_THROWS_WITH((Sobol<1>{}((std::size_t{1} << 32) + 1)), Catch::Matchers::Contains("2^32 points"));
   CHECK_THROWS_AS(Sobol<1>{}(0), invalid_argument);
 }
+
+TEST_CASE("bit reversal is the naive loop's, on every code path", "[sobol][bits]") {
+  // reverse_bits has three forms (clang's builtin; a byte swap from SSSE3 on; interleaved
+  // swaps below it, so that SSE2 code vectorizes): whichever this build compiled is held
+  // to a bit-by-bit loop, on the edges and on 2^20 hashed words.
+  const auto naive32 = [](std::uint32_t x) {
+    std::uint32_t r = 0;
+    for (int b = 0; b < 32; ++b) r |= ((x >> b) & 1u) << (31 - b);
+    return r;
+  };
+  const auto naive64 = [](std::uint64_t x) {
+    std::uint64_t r = 0;
+    for (int b = 0; b < 64; ++b) r |= ((x >> b) & 1u) << (63 - b);
+    return r;
+  };
+  for (const std::uint32_t x : {0u, 1u, 0x80000000u, 0xFFFFFFFFu, 0x12345678u, 0x0000FFFFu, 0x00FF00FFu})
+    CHECK(freqmc::detail::reverse_bits(x) == naive32(x));
+  std::uint64_t z = 3;
+  for (int n = 0; n < (1 << 20); ++n) {
+    z = freqmc::detail::mix64(z + 0x9E3779B97F4A7C15ull);
+    const auto x = static_cast<std::uint32_t>(z);
+    REQUIRE(freqmc::detail::reverse_bits(x) == naive32(x));
+    REQUIRE(freqmc::detail::reverse_bits(z) == naive64(z));
+  }
+}
