@@ -28,7 +28,7 @@ namespace samplers {
 
 /// The Halton sequence through value(pixel, index, dimension): coordinate d of point i
 /// is φ_{p_d}(i), base p_d the d-th prime (d < 1024), randomized by the pixel's seed.
-class HaltonSampler : public PixelDraws<HaltonSampler> {
+class HaltonSampler : public PixelDraws<HaltonSampler>, public SamplerSeed {
  public:
   /// How the sequence is randomized.
   using Randomization = HaltonRandomization;
@@ -41,8 +41,7 @@ class HaltonSampler : public PixelDraws<HaltonSampler> {
   ///      freqmc::invalid_argument).
   explicit HaltonSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble,
                          Randomization randomization = Randomization::owen)
-      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation), randomization_(randomization) {
-    detail::check_decorrelation(decorrelation);
+      : SamplerSeed(seed, decorrelation), randomization_(randomization) {
     detail::check_enum(randomization, 3, "the Halton randomization");
     if (randomization == Randomization::none && decorrelation != Decorrelation::shared)
       detail::fail("a Halton sampler without randomization is one sequence for every pixel: use Decorrelation::shared");
@@ -56,7 +55,7 @@ class HaltonSampler : public PixelDraws<HaltonSampler> {
   /// @return φ_{p_d}(index), randomized (then shifted under Decorrelation::shift).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(dimension < detail::kHaltonDimensions);
-    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
+    const auto seeds = pixel_seeds(pixel);
     return detail::shift_value(detail::halton_value(index, dimension, randomization_, seeds.base), seeds.shift, dimension);
   }
 
@@ -67,24 +66,17 @@ class HaltonSampler : public PixelDraws<HaltonSampler> {
   /// One per prime 2 … 8161.
   /// @return 1024.
   static constexpr std::uint64_t dimensions() noexcept { return detail::kHaltonDimensions; }
-  /// @return the seed.
-  std::uint64_t seed() const noexcept { return seed_; }
-  /// @return how pixels differ.
-  Decorrelation decorrelation() const noexcept { return decorrelation_; }
   /// @return the randomization.
   Randomization randomization() const noexcept { return randomization_; }
 
  private:
-  std::uint64_t seed_;
-  std::uint64_t key_;  // sampler_key(seed_)
-  Decorrelation decorrelation_;
   Randomization randomization_;
 };
 
 /// The Cools–Kuo–Nuyens extensible lattice sequence through value(pixel, index,
 /// dimension): coordinate d of point i is frac(φ_2(i)·z_d + Δ_d), d < 3600, under a
 /// toroidal shift Δ.
-class LatticeSampler : public PixelDraws<LatticeSampler> {
+class LatticeSampler : public PixelDraws<LatticeSampler>, public SamplerSeed {
  public:
   /// The shift is the lattice's randomization: `scramble` draws one per pixel,
   /// `shift` adds a per-pixel shift to the shared one (the same distribution), and
@@ -93,8 +85,7 @@ class LatticeSampler : public PixelDraws<LatticeSampler> {
   /// @param decorrelation how pixels differ.
   /// @pre decorrelation is one of the three enumerators (throws freqmc::invalid_argument).
   explicit LatticeSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble)
-      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
-    detail::check_decorrelation(decorrelation);
+      : SamplerSeed(seed, decorrelation) {
   }
 
   /// Sample `index` of `pixel`, coordinate `dimension` < 3600 (FREQMC_ASSERT), in [0, 1).
@@ -105,7 +96,7 @@ class LatticeSampler : public PixelDraws<LatticeSampler> {
   /// @return frac(φ_2(index)·z_d + Δ_d) (then shifted under Decorrelation::shift).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(dimension < detail::kLatticeSequenceDimensions);
-    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
+    const auto seeds = pixel_seeds(pixel);
     return detail::shift_value(detail::lattice_sequence_value(index, dimension, seeds.base), seeds.shift, dimension);
   }
 
@@ -116,15 +107,6 @@ class LatticeSampler : public PixelDraws<LatticeSampler> {
   /// The generating vector's 3600 components.
   /// @return 3600.
   static constexpr std::uint64_t dimensions() noexcept { return detail::kLatticeSequenceDimensions; }
-  /// @return the seed.
-  std::uint64_t seed() const noexcept { return seed_; }
-  /// @return how pixels differ.
-  Decorrelation decorrelation() const noexcept { return decorrelation_; }
-
- private:
-  std::uint64_t seed_;
-  std::uint64_t key_;  // sampler_key(seed_)
-  Decorrelation decorrelation_;
 };
 
 }  // namespace samplers

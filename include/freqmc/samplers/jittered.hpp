@@ -21,7 +21,7 @@ namespace freqmc {
 namespace samplers {
 
 /// Jittered samples: n × n strata per dimension pair, samples_per_pixel = n².
-class JitteredSampler : public PixelDraws<JitteredSampler> {
+class JitteredSampler : public PixelDraws<JitteredSampler>, public SamplerSeed {
  public:
   /// @param strata_per_axis n: n × n strata per dimension pair.
   /// @param seed the sampler's seed.
@@ -30,8 +30,7 @@ class JitteredSampler : public PixelDraws<JitteredSampler> {
   ///      freqmc::invalid_argument).
   JitteredSampler(std::uint32_t strata_per_axis, std::uint64_t seed = 0,
                     Decorrelation decorrelation = Decorrelation::scramble)
-      : n_(strata_per_axis), seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
-    detail::check_decorrelation(decorrelation);
+      : SamplerSeed(seed, decorrelation), n_(strata_per_axis) {
     if (n_ == 0 || n_ > 65535) detail::fail("a stratified sampler needs 1 to 65535 strata per axis; got ", n_);
   }
 
@@ -46,7 +45,7 @@ class JitteredSampler : public PixelDraws<JitteredSampler> {
   ///         (then shifted under Decorrelation::shift).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(index < samples_per_pixel());
-    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
+    const auto seeds = pixel_seeds(pixel);
     const std::uint32_t stratum =
         detail::permute(index, n_ * n_, detail::pair_keys(seeds.base, dimension >> 1).wide());
     const std::uint32_t cell = (dimension & 1u) ? stratum / n_ : stratum % n_;
@@ -69,16 +68,9 @@ class JitteredSampler : public PixelDraws<JitteredSampler> {
   /// Any dimension: pairs, each with its own permutation of the strata.
   /// @return 2^32.
   static constexpr std::uint64_t dimensions() noexcept { return std::uint64_t{1} << 32; }
-  /// @return the seed.
-  std::uint64_t seed() const noexcept { return seed_; }
-  /// @return how pixels differ.
-  Decorrelation decorrelation() const noexcept { return decorrelation_; }
 
  private:
   std::uint32_t n_;
-  std::uint64_t seed_;
-  std::uint64_t key_;  // sampler_key(seed_)
-  Decorrelation decorrelation_;
 };
 
 /// The former name of JitteredSampler.

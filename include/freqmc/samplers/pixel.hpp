@@ -48,5 +48,34 @@ inline void check_decorrelation(samplers::Decorrelation decorrelation) {
 /// noexcept, constant time, with a named decorrelation across pixels (Durand 2011 §3);
 /// and the bridge from a pixel's draws to a SamplingPattern (bridge.hpp).
 namespace samplers {
+/// What every sampler of this directory keeps: its seed, the seed's hash (the sampler
+/// key, so that a query hashes only the pixel) and how pixels differ.
+class SamplerSeed {
+ public:
+  /// @return the seed.
+  std::uint64_t seed() const noexcept { return seed_; }
+  /// @return how pixels differ.
+  Decorrelation decorrelation() const noexcept { return decorrelation_; }
+
+ protected:
+  /// @param seed the sampler's seed.
+  /// @param decorrelation how pixels differ.
+  /// @pre decorrelation is one of the three enumerators (throws freqmc::invalid_argument).
+  SamplerSeed(std::uint64_t seed, Decorrelation decorrelation)
+      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
+    detail::check_decorrelation(decorrelation);
+  }
+  /// @param pixel the pixel.
+  /// @return the seeds of its values under the decorrelation (sequences/seeding.hpp).
+  FREQMC_HOST_DEVICE detail::PixelSeeds pixel_seeds(Pixel pixel) const noexcept {
+    return detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
+  }
+
+ private:
+  std::uint64_t seed_;
+  std::uint64_t key_;
+  Decorrelation decorrelation_;
+};
+
 }  // namespace samplers
 }  // namespace freqmc

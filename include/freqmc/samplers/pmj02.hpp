@@ -73,7 +73,7 @@ namespace samplers {
 /// 2018), its index shuffled and its coordinates Owen-scrambled per pixel and dimension
 /// pair (Burley 2020), so that every aligned block of 2^k samples of a pair is a
 /// (0, k, 2)-net.
-class Pmj02Sampler : public PixelDraws<Pmj02Sampler> {
+class Pmj02Sampler : public PixelDraws<Pmj02Sampler>, public SamplerSeed {
  public:
   /// Up to 2^log2_samples samples per pixel (default 2^16; the table takes
   /// 16·2^log2_samples bytes, once per process).
@@ -84,8 +84,7 @@ class Pmj02Sampler : public PixelDraws<Pmj02Sampler> {
   ///      (throws freqmc::invalid_argument).
   explicit Pmj02Sampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble,
                         int log2_samples = 16)
-      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
-    detail::check_decorrelation(decorrelation);
+      : SamplerSeed(seed, decorrelation) {
     if (log2_samples < 0 || log2_samples > 24)
       detail::fail("a PMJ02 sampler holds 2^0 to 2^24 samples per pixel; 2^", log2_samples, " asked for");
     table_ = &detail::pmj02_shared_table(log2_samples);
@@ -120,7 +119,7 @@ class Pmj02Sampler : public PixelDraws<Pmj02Sampler> {
   Point2<double> pair(Pixel pixel, std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(index < samples_per_pixel());
     FREQMC_ASSERT(pair < (1u << 31));
-    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
+    const auto seeds = pixel_seeds(pixel);
     const std::uint32_t seed = detail::pair_seed(seeds.base, pair);
     const std::uint32_t j = detail::shuffled_index(index, seed, table_->log2_count);
     const std::uint32_t key = detail::axis_key(seeds.base, seed, 0);
@@ -138,16 +137,12 @@ class Pmj02Sampler : public PixelDraws<Pmj02Sampler> {
   static constexpr std::uint64_t dimensions() noexcept { return std::uint64_t{1} << 32; }
   /// Every aligned block of 2^m samples of a pair is a (0, m, 2)-net (what ZOrder needs).
   static constexpr bool aligned_blocks_are_nets = true;
-  /// @return the seed.
-  std::uint64_t seed() const noexcept { return seed_; }
-  /// @return how pixels differ.
-  Decorrelation decorrelation() const noexcept { return decorrelation_; }
 
  private:
   // Sample `index`, coordinate `dimension`, as a 53-bit fraction.
   detail::Fixed53 fixed(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(index < samples_per_pixel());
-    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
+    const auto seeds = pixel_seeds(pixel);
     const std::uint32_t seed = detail::pair_seed(seeds.base, dimension >> 1);
     // Burley's shuffle within [0, 2^m): the nested scramble of the index's m digits.
     const std::uint32_t j = detail::shuffled_index(index, seed, table_->log2_count);
@@ -162,9 +157,6 @@ class Pmj02Sampler : public PixelDraws<Pmj02Sampler> {
     return {digits + detail::dimension_shift(shift_seed, dimension), static_cast<std::uint32_t>(fixed) & 0x1FFFFFu};
   }
 
-  std::uint64_t seed_;
-  std::uint64_t key_;  // sampler_key(seed_)
-  Decorrelation decorrelation_;
   const detail::Pmj02SharedTable* table_ = nullptr;
 };
 

@@ -17,14 +17,13 @@ namespace freqmc {
 namespace samplers {
 
 /// Independent uniform values: plain Monte Carlo through the query API.
-class PoissonSampler : public PixelDraws<PoissonSampler> {
+class PoissonSampler : public PixelDraws<PoissonSampler>, public SamplerSeed {
  public:
   /// @param seed the sampler's seed.
   /// @param decorrelation how pixels differ.
   /// @pre decorrelation is one of the three enumerators (throws freqmc::invalid_argument).
   explicit PoissonSampler(std::uint64_t seed = 0, Decorrelation decorrelation = Decorrelation::scramble)
-      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
-    detail::check_decorrelation(decorrelation);
+      : SamplerSeed(seed, decorrelation) {
   }
 
   /// Sample `index` of `pixel`, coordinate `dimension`: no precondition.
@@ -34,7 +33,7 @@ class PoissonSampler : public PixelDraws<PoissonSampler> {
   /// @return value `index` of the pixel's stream of `dimension`, uniform on [0, 1) (then
   ///         shifted under Decorrelation::shift).
   double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const noexcept {
-    const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
+    const auto seeds = pixel_seeds(pixel);
     const double u = detail::uniform_from_bits(detail::stream_bits(seeds.base, 0, dimension, StreamDomain::pattern, index));
     return detail::shift_value(u, seeds.shift, dimension);
   }
@@ -46,15 +45,6 @@ class PoissonSampler : public PixelDraws<PoissonSampler> {
   static constexpr std::uint64_t samples_per_pixel() noexcept { return std::uint64_t{1} << 32; }
   /// @return 2^32.
   static constexpr std::uint64_t dimensions() noexcept { return std::uint64_t{1} << 32; }
-  /// @return the seed.
-  std::uint64_t seed() const noexcept { return seed_; }
-  /// @return how pixels differ.
-  Decorrelation decorrelation() const noexcept { return decorrelation_; }
-
- private:
-  std::uint64_t seed_;
-  std::uint64_t key_;  // sampler_key(seed_)
-  Decorrelation decorrelation_;
 };
 
 /// The former name of PoissonSampler.

@@ -31,7 +31,7 @@ using freqmc::SobolRandomization;
 /// reference, 35× slower; digital_shift the cheap one; none the plain sequence).
 /// @tparam R the randomization.
 template <SobolRandomization R>
-class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>> {
+class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>>, public SamplerSeed {
  public:
   /// The randomization, R.
   static constexpr SobolRandomization randomization = R;
@@ -45,8 +45,7 @@ class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>> {
   /// @pre without randomization, decorrelation is Decorrelation::shared (throws
   ///      freqmc::invalid_argument).
   explicit BasicSobolSampler(std::uint64_t seed = 0, Decorrelation decorrelation = default_decorrelation())
-      : seed_(seed), key_(detail::sampler_key(seed)), decorrelation_(decorrelation) {
-    detail::check_decorrelation(decorrelation);
+      : SamplerSeed(seed, decorrelation) {
     if (R == SobolRandomization::none && decorrelation != Decorrelation::shared)
       detail::fail("a Sobol' sampler without randomization is one sequence for every pixel: use Decorrelation::shared");
     if (R == SobolRandomization::none) detail::sobol_matrices();  // built now, not in a query
@@ -90,10 +89,6 @@ class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>> {
     return at(pixel).pair(index, pair);
   }
 
-  /// @return the seed.
-  std::uint64_t seed() const noexcept { return seed_; }
-  /// @return how pixels differ.
-  Decorrelation decorrelation() const noexcept { return decorrelation_; }
   /// Indices are below 2^index_bits() (what ZOrder divides between pixels).
   /// @return 32.
   static constexpr int index_bits() noexcept { return 32; }
@@ -111,9 +106,6 @@ class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>> {
   static constexpr Decorrelation default_decorrelation() noexcept {
     return R == SobolRandomization::none ? Decorrelation::shared : Decorrelation::scramble;
   }
-  std::uint64_t seed_;
-  std::uint64_t key_;  // sampler_key(seed_): the pixel is all a query hashes
-  Decorrelation decorrelation_;
 };
 
 /// The samples of one pixel of a BasicSobolSampler: its keys, hashed once.
@@ -193,7 +185,7 @@ class BasicSobolSampler<R>::PixelSequence {
 template <SobolRandomization R>
 typename BasicSobolSampler<R>::PixelSequence BasicSobolSampler<R>::at(Pixel pixel) const noexcept {
   PixelSequence s;
-  const auto seeds = detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
+  const auto seeds = pixel_seeds(pixel);
   s.base_ = seeds.base;
   s.shift_ = seeds.shift;
   return s;
