@@ -5,6 +5,9 @@
 
 #include <cstdint>
 #include <cstring>
+#if !defined(__GNUC__) && !defined(__clang__)
+#include <cmath>
+#endif
 
 #include "freqmc/sequences/config.hpp"
 
@@ -127,6 +130,25 @@ FREQMC_HOST_DEVICE inline double fraction_from_bits(std::uint32_t digits, std::u
   return (a - 1.0) + b;
 }
 FREQMC_HOST_DEVICE inline double fraction_from_bits(Fixed53 x) noexcept { return fraction_from_bits(x.digits, x.low); }
+
+/// a·b + c rounded once (fused multiply-add), and the next double after x toward y:
+/// the exact rounding checks of the sequences. Compiler builtins where there are
+/// (one instruction with FMA, the C library's fma otherwise, as std::fma), so that a
+/// renderer that includes the samplers does not compile <cmath> (0.14 s of g++).
+FREQMC_HOST_DEVICE inline double fused_multiply_add(double a, double b, double c) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_fma(a, b, c);
+#else
+  return std::fma(a, b, c);
+#endif
+}
+FREQMC_HOST_DEVICE inline double next_after(double x, double toward) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_nextafter(x, toward);
+#else
+  return std::nextafter(x, toward);
+#endif
+}
 
 /// The float nearest x ∈ [0, 1), except that it is never 1: float(x) rounds to 1.0f
 /// for x ≥ 1 − 2^-25, and those give the largest float below 1, 1 − 2^-24. On the

@@ -15,9 +15,10 @@
 //   inside_stratum(c, u, n) (c + u)/n rounded into its stratum.
 #pragma once
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
+
+#include "freqmc/sequences/bits.hpp"
 
 namespace freqmc {
 namespace detail {
@@ -50,7 +51,7 @@ inline std::size_t stratum_of(double x, std::size_t n) noexcept {
   const double cells = static_cast<double>(n), p = x * cells;
   auto c = static_cast<std::size_t>(p);
   if (c >= n) c = n - 1;
-  if (c > 0 && static_cast<double>(c) >= p && std::fma(x, cells, -static_cast<double>(c)) < 0.0) --c;
+  if (c > 0 && static_cast<double>(c) >= p && fused_multiply_add(x, cells, -static_cast<double>(c)) < 0.0) --c;
   return c;
 }
 
@@ -64,8 +65,8 @@ inline double inside_stratum(std::size_t cell, double u, std::size_t cells) noex
   double x = (c + u) / n;
   const double p = x * n;
   if (p > c && p < c + 1.0) return x;
-  while (std::fma(x, n, -(c + 1.0)) >= 0.0) x = std::nextafter(x, 0.0);
-  while (std::fma(x, n, -c) < 0.0) x = std::nextafter(x, 1.0);
+  while (fused_multiply_add(x, n, -(c + 1.0)) >= 0.0) x = next_after(x, 0.0);
+  while (fused_multiply_add(x, n, -c) < 0.0) x = next_after(x, 1.0);
   return x;
 }
 

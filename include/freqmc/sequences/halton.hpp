@@ -71,12 +71,11 @@
 // These functions are what a per-pixel sampler calls:
 // constant time (at most 53 digit steps), no allocation, no table built per call
 // (the table of bases is a compile-time constant), thread-safe, bit-identical on every
-// machine. std::fma is used for the exact rounding checks: one instruction where the
+// machine. A fused multiply-add (bits.hpp) is used for the exact rounding checks: one instruction where the
 // target has FMA (-mfma, -march=native), a slower library call where it has not.
 #pragma once
 
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -216,8 +215,8 @@ FREQMC_HOST_DEVICE inline double next_up(double x) noexcept {
 FREQMC_HOST_DEVICE inline double to_unit(std::uint64_t R, double u, const Base& b) noexcept {
   const double r = static_cast<double>(R), p = static_cast<double>(b.power);  // both exact
   double x = (r + u) / p;
-  if (std::fma(x, p, -(r + 1.0)) >= 0.0) x = r / p;  // r + u rounded up to R + 1, or x did
-  if (std::fma(x, p, -r) < 0.0) x = next_up(x);      // below R/b^K: one double up suffices,
+  if (fused_multiply_add(x, p, -(r + 1.0)) >= 0.0) x = r / p;  // r + u rounded up to R + 1, or x did
+  if (fused_multiply_add(x, p, -r) < 0.0) x = next_up(x);      // below R/b^K: one double up suffices,
   return x;                                          // as 1/b^K ≥ 2^-53 ≥ ulp(x)
 }
 
@@ -252,7 +251,7 @@ FREQMC_HOST_DEVICE inline double halton_value(std::uint64_t index, std::uint32_t
   }
   const double r = static_cast<double>(reversed), p = static_cast<double>(power);
   const double x = r / p;
-  return std::fma(x, p, -r) < 0.0 ? halton_impl::next_up(x) : x;
+  return fused_multiply_add(x, p, -r) < 0.0 ? halton_impl::next_up(x) : x;
 }
 
 /// Halton with random digit permutations: digit k of dimension `dimension` < 1024

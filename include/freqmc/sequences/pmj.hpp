@@ -52,7 +52,6 @@
 // inside its strata (never rounded onto a boundary).
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -85,7 +84,7 @@ inline int select_bit64(std::uint64_t w, int r) noexcept {
 class OccupiedStrata {
  public:
   void reset(int level) {
-    words_ = std::max<std::size_t>(1, (std::size_t{1} << level) / 64);
+    words_ = level < 6 ? 1 : (std::size_t{1} << level) / 64;
     x_.assign(words_, 0);
     y_.assign(words_, 0);
     level_ = level;
@@ -141,7 +140,7 @@ class OccupiedHalves {
   void reset(int level, int c) {
     M_ = level - 1;
     c_ = c;
-    words_ = std::max<std::size_t>(1, (std::size_t{1} << M_) / 64);
+    words_ = M_ < 6 ? 1 : (std::size_t{1} << M_) / 64;
     bits_.assign(words_ * static_cast<std::size_t>(M_ + 1), 0);
   }
 
@@ -272,7 +271,7 @@ inline void pmj_generate(PmjVariant variant, std::uint64_t seed, std::uint64_t r
       for (std::size_t i = 0; i < size; ++i) strata.occupy(X[i], Y[i]);
     }
     const int shift = kPmjBits - c;
-    const std::size_t end = std::min(count, 2 * size);
+    const std::size_t end = count < 2 * size ? count : 2 * size;
     if (L % 2 == 1) {
       // Diagonal step: 4^j + t opposite t in t's cell of the 2^(c−1) grid.
       for (std::size_t t = 0; size + t < end; ++t)
