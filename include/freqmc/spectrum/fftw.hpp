@@ -31,7 +31,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -41,6 +40,7 @@
 #include <vector>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/core/shared_cache.hpp"
 #include "freqmc/core/frequency.hpp"
 
 namespace freqmc {
@@ -74,18 +74,20 @@ struct PlannerLock {
   void* context = nullptr;
 };
 
+}  // namespace fftw
+
 namespace detail {
 
 inline std::mutex& default_planner_mutex() {
   static std::mutex* const m = new std::mutex;
   return *m;
 }
-inline PlannerLock default_planner_lock() {
+inline fftw::PlannerLock default_planner_lock() {
   return {[](void* m) { static_cast<std::mutex*>(m)->lock(); },
           [](void* m) { static_cast<std::mutex*>(m)->unlock(); }, &default_planner_mutex()};
 }
-inline PlannerLock& planner_lock() {
-  static PlannerLock* const lock = new PlannerLock(default_planner_lock());
+inline fftw::PlannerLock& planner_lock() {
+  static fftw::PlannerLock* const lock = new fftw::PlannerLock(default_planner_lock());
   return *lock;
 }
 
@@ -108,28 +110,28 @@ class PlannerGuard {
   bool threads_ready() const noexcept { return ready_; }
 
  private:
-  PlannerLock lock_;
+  fftw::PlannerLock lock_;
   bool ready_ = false;
 };
 
-inline unsigned rigor_flags(Rigor r) {
+inline unsigned rigor_flags(fftw::Rigor r) {
   switch (r) {
-    case Rigor::estimate: return FFTW_ESTIMATE;
-    case Rigor::measure: return FFTW_MEASURE;
-    case Rigor::patient: return FFTW_PATIENT;
-    case Rigor::wisdom_only: return FFTW_ESTIMATE | FFTW_WISDOM_ONLY;
+    case fftw::Rigor::estimate: return FFTW_ESTIMATE;
+    case fftw::Rigor::measure: return FFTW_MEASURE;
+    case fftw::Rigor::patient: return FFTW_PATIENT;
+    case fftw::Rigor::wisdom_only: return FFTW_ESTIMATE | FFTW_WISDOM_ONLY;
   }
-  ::freqmc::detail::fail("FFTW planning rigor ", static_cast<int>(r), " is not one of estimate, measure, patient, wisdom_only");
+  fail("FFTW planning rigor ", static_cast<int>(r), " is not one of estimate, measure, patient, wisdom_only");
 }
 
 /// Π dims: refuses sizes that are not positive, and products that overflow.
 inline std::size_t transform_size(const std::vector<int>& dims) {
-  if (dims.empty()) ::freqmc::detail::fail("an FFT needs at least one dimension");
+  if (dims.empty()) fail("an FFT needs at least one dimension");
   std::size_t total = 1;
   for (int d : dims) {
-    if (d < 1) ::freqmc::detail::fail("FFT size ", d, " must be positive");
+    if (d < 1) fail("FFT size ", d, " must be positive");
     if (total > std::numeric_limits<std::size_t>::max() / static_cast<std::size_t>(d))
-      ::freqmc::detail::fail("an FFT of ", dims.size(), " dimensions of sizes up to ", d, " overflows the address space");
+      fail("an FFT of ", dims.size(), " dimensions of sizes up to ", d, " overflows the address space");
     total *= static_cast<std::size_t>(d);
   }
   return total;
@@ -137,13 +139,15 @@ inline std::size_t transform_size(const std::vector<int>& dims) {
 
 }  // namespace detail
 
+namespace fftw {
+
 /// Replaces the lock that serializes planning (see the header comment). Call it
 /// before any planning, from one thread; {nullptr, nullptr} restores freqmc's own.
 /// @param lock the lock, or {nullptr, nullptr}.
 /// @pre lock.lock and lock.unlock are both null or both set (throws freqmc::invalid_argument).
 inline void set_planner_lock(PlannerLock lock) {
   if ((lock.lock == nullptr) != (lock.unlock == nullptr))
-    ::freqmc::detail::fail("a planner lock needs both lock and unlock, or neither");
+    detail::fail("a planner lock needs both lock and unlock, or neither");
   detail::planner_lock() = lock.lock != nullptr ? lock : detail::default_planner_lock();
 }
 
@@ -159,7 +163,7 @@ class AlignedArray {
   /// @pre n elements fit in the address space and in this machine's memory (throws
   ///      freqmc::invalid_argument); std::bad_alloc when fftw_malloc fails.
   explicit AlignedArray(std::size_t n) : size_(n) {
-    ::freqmc::detail::check_allocation(n, sizeof(T), "an FFT array");
+    detail::check_allocation(n, sizeof(T), "an FFT array");
     if (n > 0) {
       data_ = static_cast<T*>(fftw_malloc(sizeof(T) * n));
       if (data_ == nullptr) throw std::bad_alloc();
@@ -229,18 +233,18 @@ class Plan {
       : kind_(kind), dims_(std::move(dims)) {
     if (kind_ != Kind::real_to_complex && kind_ != Kind::complex_to_real && kind_ != Kind::complex_forward &&
         kind_ != Kind::complex_backward)
-      ::freqmc::detail::fail("FFT kind ", static_cast<int>(kind_), " is not one of real_to_complex, complex_to_real, "
+      detail::fail("FFT kind ", static_cast<int>(kind_), " is not one of real_to_complex, complex_to_real, "
                              "complex_forward, complex_backward");
     real_size_ = detail::transform_size(dims_);
     if (threads < 1 || threads > kMaxThreads)
-      ::freqmc::detail::fail("FFT thread count ", threads, " must lie in [1, ", kMaxThreads, "]");
+      detail::fail("FFT thread count ", threads, " must lie in [1, ", kMaxThreads, "]");
     complex_size_ = real_size_ / static_cast<std::size_t>(dims_.back()) *
                     (is_real() ? static_cast<std::size_t>(dims_.back() / 2 + 1) : static_cast<std::size_t>(dims_.back()));
     const unsigned flags = detail::rigor_flags(rigor);
     // The scratch arrays, FFTW's own work space (at most about as much again) and, for
     // complex transforms, both sides: refused up front, since FFTW aborts where its own
     // allocation fails.
-    ::freqmc::detail::check_allocation(complex_size_, 4 * sizeof(fftw_complex), "an FFT plan's arrays");
+    detail::check_allocation(complex_size_, 4 * sizeof(fftw_complex), "an FFT plan's arrays");
     // Plan on scratch arrays from fftw_malloc: the plan then runs on any array with
     // fftw_malloc's alignment (checked in execute).
     AlignedArray<double> in(is_real() ? real_size_ : 2 * complex_size_);
@@ -251,7 +255,7 @@ class Plan {
     if (guard.threads_ready()) fftw_plan_with_nthreads(threads);
 #else
     if (threads != 1)
-      ::freqmc::detail::fail("FFTW was linked without threads (use freqmc::fftw_threads): ", threads, " threads");
+      detail::fail("FFTW was linked without threads (use freqmc::fftw_threads): ", threads, " threads");
 #endif
     switch (kind_) {
       case Kind::real_to_complex:
@@ -320,7 +324,7 @@ class Plan {
   /// @pre in and out hold complex_size() elements (not checked).
   void execute(std::complex<double>* in, std::complex<double>* out) const {
     if (kind_ != Kind::complex_forward && kind_ != Kind::complex_backward)
-      ::freqmc::detail::fail("this FFT plan is not complex-to-complex");
+      detail::fail("this FFT plan is not complex-to-complex");
     check_arrays(reinterpret_cast<double*>(in), reinterpret_cast<double*>(out));
     fftw_execute_dft(plan_, reinterpret_cast<fftw_complex*>(in), reinterpret_cast<fftw_complex*>(out));
   }
@@ -328,18 +332,18 @@ class Plan {
  private:
   bool is_real() const noexcept { return kind_ == Kind::real_to_complex || kind_ == Kind::complex_to_real; }
   void require(Kind kind, double* real, std::complex<double>* complex) const {
-    if (kind_ != kind) ::freqmc::detail::fail("this FFT plan is of another kind");
+    if (kind_ != kind) detail::fail("this FFT plan is of another kind");
     check_arrays(real, reinterpret_cast<double*>(complex));
   }
   static void check_arrays(double* a, double* b) {
     check_alignment(a);
     check_alignment(b);
-    if (a == b) ::freqmc::detail::fail("an FFT plan made out of place was given one array for input and output");
+    if (a == b) detail::fail("an FFT plan made out of place was given one array for input and output");
   }
   static void check_alignment(double* p) {
-    if (p == nullptr) ::freqmc::detail::fail("null array given to an FFT");
+    if (p == nullptr) detail::fail("null array given to an FFT");
     if (fftw_alignment_of(p) != 0)
-      ::freqmc::detail::fail("an FFT array is not aligned as fftw_malloc aligns (use fftw::AlignedArray)");
+      detail::fail("an FFT array is not aligned as fftw_malloc aligns (use fftw::AlignedArray)");
   }
 
   Kind kind_;
@@ -376,17 +380,17 @@ class BatchedRealTransform {
   /// @pre FFTW makes every batch's plan (throws fft_error).
   explicit BatchedRealTransform(std::vector<int> dims, Rigor rigor = Rigor::estimate) : dims_(std::move(dims)) {
     const int rank = static_cast<int>(dims_.size());
-    if (rank < 2 || rank > 3) ::freqmc::detail::fail("a batched real FFT has rank 2 or 3, not ", rank);
+    if (rank < 2 || rank > 3) detail::fail("a batched real FFT has rank 2 or 3, not ", rank);
     real_size_ = detail::transform_size(dims_);
     complex_size_ = real_size_ / static_cast<std::size_t>(dims_.back()) * static_cast<std::size_t>(dims_.back() / 2 + 1);
     // FFTW takes the distances between transforms as int: in 3-D a plane of the
     // complex side, dims[1]·(dims[2]/2 + 1) complex values, twice that in doubles.
     if (rank == 3 && static_cast<std::size_t>(dims_[1]) * static_cast<std::size_t>(dims_[2]) >
                          static_cast<std::size_t>(std::numeric_limits<int>::max() / 2))
-      ::freqmc::detail::fail("a batched real FFT's planes of ", dims_[1], " × ", dims_[2],
+      detail::fail("a batched real FFT's planes of ", dims_[1], " × ", dims_[2],
                              " values exceed FFTW's int distances");
     const unsigned flags = detail::rigor_flags(rigor);
-    ::freqmc::detail::check_allocation(complex_size_, 3 * sizeof(fftw_complex), "a batched FFT's arrays");
+    detail::check_allocation(complex_size_, 3 * sizeof(fftw_complex), "a batched FFT's arrays");
     AlignedArray<double> in(real_size_ + 64);
     AlignedArray<fftw_complex> a(complex_size_ + 8);
     detail::PlannerGuard guard;
@@ -442,8 +446,8 @@ class BatchedRealTransform {
   void execute(double* in, std::complex<double>* out) const {
     for (double* p : {in, reinterpret_cast<double*>(out)})
       if (p == nullptr || fftw_alignment_of(p) != 0)
-        ::freqmc::detail::fail("a batched FFT's arrays must be non-null and aligned as fftw_malloc aligns");
-    if (reinterpret_cast<double*>(out) == in) ::freqmc::detail::fail("a batched FFT needs distinct input and output arrays");
+        detail::fail("a batched FFT's arrays must be non-null and aligned as fftw_malloc aligns");
+    if (reinterpret_cast<double*>(out) == in) detail::fail("a batched FFT needs distinct input and output arrays");
     run_pass(passes_[0], in, reinterpret_cast<double*>(out));
     for (std::size_t q = 1; q < passes_.size(); ++q)
       run_pass(passes_[q], reinterpret_cast<double*>(out), reinterpret_cast<double*>(out));
@@ -530,19 +534,17 @@ class BatchedRealTransform {
   std::vector<Pass> passes_;
 };
 
+}  // namespace fftw
+
 namespace detail {
 
-using PlanKey = std::tuple<Kind, std::vector<int>, Rigor, int>;
-struct PlanCache {
-  std::mutex mutex;
-  std::map<PlanKey, std::shared_ptr<const Plan>> plans;
-};
-inline PlanCache& plan_cache() {
-  static PlanCache* const cache = new PlanCache;
-  return *cache;
-}
+/// FFTW's plans by (kind, sizes, rigor, threads) (core/shared_cache.hpp).
+struct FftwPlanTag {};
+using PlanCache = SharedCache<FftwPlanTag, std::tuple<fftw::Kind, std::vector<int>, fftw::Rigor, int>, fftw::Plan>;
 
 }  // namespace detail
+
+namespace fftw {
 
 /// The cached plan for (kind, dims, rigor, threads), made on first use. Plans are
 /// immutable and shared: execute them from any thread.
@@ -554,24 +556,13 @@ inline PlanCache& plan_cache() {
 /// @return the shared plan.
 inline std::shared_ptr<const Plan> plan(Kind kind, const std::vector<int>& dims, Rigor rigor = Rigor::estimate,
                                         int threads = 1) {
-  auto& cache = detail::plan_cache();
-  const detail::PlanKey key{kind, dims, rigor, threads};
-  {
-    std::lock_guard<std::mutex> hold(cache.mutex);
-    const auto it = cache.plans.find(key);
-    if (it != cache.plans.end()) return it->second;
-  }
-  auto made = std::make_shared<const Plan>(kind, dims, rigor, threads);  // planning outside the cache lock
-  std::lock_guard<std::mutex> hold(cache.mutex);
-  return cache.plans.emplace(key, std::move(made)).first->second;  // a concurrent twin wins the race
+  return detail::PlanCache::instance().get(std::make_tuple(kind, dims, rigor, threads), [&] {
+    return std::make_shared<const Plan>(kind, dims, rigor, threads);
+  });
 }
 
 /// Drops every cached plan (plans still held elsewhere live on).
-inline void clear_plan_cache() {
-  auto& cache = detail::plan_cache();
-  std::lock_guard<std::mutex> hold(cache.mutex);
-  cache.plans.clear();
-}
+inline void clear_plan_cache() { detail::PlanCache::instance().clear(); }
 
 /// Adds FFTW wisdom from a file (as written by export_wisdom). FFTW's reader checks the
 /// syntax; a file it refuses adds nothing.

@@ -11,12 +11,11 @@
 #include <cstdint>
 #include <exception>
 #include <limits>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <tuple>
 #include <vector>
 
+#include "freqmc/core/shared_cache.hpp"
 #include "freqmc/sequences/bits.hpp"
 #include "freqmc/spectrum/fast/plan.hpp"
 
@@ -26,17 +25,10 @@ namespace detail {
 
 /// The plans fast_spectrum() made, by grid, tolerance and ⌈log2 N⌉ (the cost model's
 /// choice depends on N only coarsely): repeated calls, a sweep's realizations, reuse
-/// them as FFTW reuses its plans. Never destroyed (a static destroyed at exit could
-/// outlive FFTW's own state or be used by another static's destructor).
+/// them as FFTW reuses its plans (core/shared_cache.hpp).
+struct FastPlanTag {};
 template <int Dim>
-struct FastPlanCache {
-  std::mutex mutex;
-  std::map<std::tuple<std::int64_t, double, int>, std::shared_ptr<const FastSpectrum<Dim>>> plans;
-  static FastPlanCache& instance() {
-    static FastPlanCache* const cache = new FastPlanCache;
-    return *cache;
-  }
-};
+using FastPlanCache = SharedCache<FastPlanTag, std::tuple<std::int64_t, double, int>, FastSpectrum<Dim>>;
 
 /// The points count a cached plan is made for: N rounded up to a power of two.
 inline std::size_t fast_plan_points(std::size_t n) noexcept {
@@ -47,17 +39,10 @@ inline std::size_t fast_plan_points(std::size_t n) noexcept {
 
 template <int Dim>
 std::shared_ptr<const FastSpectrum<Dim>> cached_fast_plan(const FrequencyGrid<Dim>& grid, double tol, std::size_t n) {
-  FastPlanCache<Dim>& cache = FastPlanCache<Dim>::instance();
   const std::size_t planned = fast_plan_points(n);  // a power of two
-  const auto key = std::make_tuple(grid.bound(), tol, trailing_zeros64(planned));
-  {
-    std::lock_guard<std::mutex> hold(cache.mutex);
-    const auto it = cache.plans.find(key);
-    if (it != cache.plans.end()) return it->second;
-  }
-  auto made = std::make_shared<const FastSpectrum<Dim>>(grid, tol, planned);
-  std::lock_guard<std::mutex> hold(cache.mutex);
-  return cache.plans.emplace(key, std::move(made)).first->second;
+  return FastPlanCache<Dim>::instance().get(std::make_tuple(grid.bound(), tol, trailing_zeros64(planned)), [&] {
+    return std::make_shared<const FastSpectrum<Dim>>(grid, tol, planned);
+  });
 }
 
 }  // namespace detail
@@ -65,27 +50,16 @@ std::shared_ptr<const FastSpectrum<Dim>> cached_fast_plan(const FrequencyGrid<Di
 /// The number of plans fast_spectrum() holds, in all dimensions.
 /// @return the count.
 inline std::size_t fast_plan_cache_size() {
-  std::size_t count = 0;
-  const auto add = [&count](auto& cache) {
-    std::lock_guard<std::mutex> hold(cache.mutex);
-    count += cache.plans.size();
-  };
-  add(detail::FastPlanCache<1>::instance());
-  add(detail::FastPlanCache<2>::instance());
-  add(detail::FastPlanCache<3>::instance());
-  return count;
+  return detail::FastPlanCache<1>::instance().size() + detail::FastPlanCache<2>::instance().size() +
+         detail::FastPlanCache<3>::instance().size();
 }
 
 /// Releases the plans (and their workspaces) fast_spectrum() keeps, e.g. after a sweep
 /// over many grids; plans still in use live on until their last evaluation ends.
 inline void clear_fast_plan_cache() {
-  const auto clear = [](auto& cache) {
-    std::lock_guard<std::mutex> hold(cache.mutex);
-    cache.plans.clear();
-  };
-  clear(detail::FastPlanCache<1>::instance());
-  clear(detail::FastPlanCache<2>::instance());
-  clear(detail::FastPlanCache<3>::instance());
+  detail::FastPlanCache<1>::instance().clear();
+  detail::FastPlanCache<2>::instance().clear();
+  detail::FastPlanCache<3>::instance().clear();
 }
 
 /// Ŝ on the grid to within tol·Σ|w_i| by the non-uniform FFT, with a plan cached for
