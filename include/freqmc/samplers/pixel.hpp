@@ -70,13 +70,6 @@ class SamplerSeed {
   FREQMC_HOST_DEVICE detail::PixelSeeds pixel_seeds(Pixel pixel) const noexcept {
     return detail::keyed_pixel_seeds(key_, decorrelation_, pixel.key);
   }
-  /// The same seeds with a branch on the decorrelation (for one draw, scalar code: the
-  /// shift seed is hashed only under Decorrelation::shift).
-  /// @param pixel the pixel.
-  /// @return pixel_seeds(pixel).
-  FREQMC_HOST_DEVICE detail::PixelSeeds pixel_seeds_for_one_draw(Pixel pixel) const noexcept {
-    return detail::keyed_pixel_seeds_branching(key_, decorrelation_, pixel.key);
-  }
 
  private:
   std::uint64_t seed_;

@@ -119,7 +119,7 @@ class Pmj02Sampler : public PixelDraws<Pmj02Sampler>, public SamplerSeed {
   Point2<double> pair(Pixel pixel, std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
     FREQMC_ASSERT(index < samples_per_pixel());
     FREQMC_ASSERT(pair < (1u << 31));
-    const auto seeds = pixel_seeds_for_one_draw(pixel);
+    const auto seeds = pixel_seeds(pixel);
     const std::uint32_t seed = detail::pair_seed(seeds.base, pair);
     const std::uint32_t j = detail::shuffled_index(index, seed, table_->log2_count);
     const std::uint32_t key = detail::axis_key(seeds.base, seed, 0);

@@ -86,8 +86,7 @@ class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>>, public Sample
   /// @pre pair < 2^31, and without randomization 2·pair + 1 < 1024 (FREQMC_ASSERT).
   /// @return {value(pixel, index, 2·pair), value(pixel, index, 2·pair + 1)}.
   Point2<double> pair(Pixel pixel, std::uint32_t index, std::uint32_t pair) const FREQMC_NOEXCEPT {
-    const auto seeds = pixel_seeds_for_one_draw(pixel);
-    return PixelSequence(seeds.base, seeds.shift).pair(index, pair);
+    return at(pixel).pair(index, pair);
   }
 
   /// Indices are below 2^index_bits() (what ZOrder divides between pixels).
@@ -178,7 +177,6 @@ class BasicSobolSampler<R>::PixelSequence {
 
  private:
   friend class BasicSobolSampler;
-  PixelSequence(std::uint64_t base, std::uint32_t shift) noexcept : base_(base), shift_(shift) {}
   std::uint64_t base_ = 0;    // the pixel's key, the pairs' keys are drawn from
   std::uint32_t shift_ = 0;  // the seed of its Cranley–Patterson shifts (0: none)
 };
@@ -186,8 +184,11 @@ class BasicSobolSampler<R>::PixelSequence {
 // Without branches, so that value() stays branch-free and vectorizable.
 template <SobolRandomization R>
 typename BasicSobolSampler<R>::PixelSequence BasicSobolSampler<R>::at(Pixel pixel) const noexcept {
+  PixelSequence s;
   const auto seeds = pixel_seeds(pixel);
-  return PixelSequence(seeds.base, seeds.shift);
+  s.base_ = seeds.base;
+  s.shift_ = seeds.shift;
+  return s;
 }
 
 /// The renderer's sampler: Burley's hash-based Owen scrambling.

@@ -78,14 +78,6 @@ FREQMC_HOST_DEVICE constexpr PixelSeeds keyed_pixel_seeds(std::uint64_t key, sam
   return {keyed_pixel_seed(key, pixel & mine),
           (mix32(x ^ mix32(y + static_cast<std::uint32_t>(key >> 32))) | 1u) & shifted};
 }
-/// keyed_pixel_seeds() with a branch, for scalar code (one pair draw): the shift
-/// seed's two hashes only under Decorrelation::shift. The same seeds.
-FREQMC_HOST_DEVICE constexpr PixelSeeds keyed_pixel_seeds_branching(std::uint64_t key,
-                                                                    samplers::Decorrelation decorrelation,
-                                                                    std::uint64_t pixel) noexcept {
-  if (decorrelation == samplers::Decorrelation::shift) return keyed_pixel_seeds(key, decorrelation, pixel);
-  return {keyed_pixel_seed(key, decorrelation == samplers::Decorrelation::scramble ? pixel : 0), 0};
-}
 FREQMC_HOST_DEVICE constexpr PixelSeeds pixel_seeds(std::uint64_t seed, samplers::Decorrelation decorrelation,
                                                     std::uint64_t pixel) noexcept {
   return keyed_pixel_seeds(sampler_key(seed), decorrelation, pixel);
