@@ -26,13 +26,23 @@ endif()
 
 # Side by side with a peer's sampler (bench/compare_samplers.sh sets this).
 set(FREQMC_OPENQMC_DIR "" CACHE PATH "OpenQMC's source tree, for bench_sampler_peers (optional)")
-# Twice: for this CPU, and for generic x86-64 (what a distribution ships).
+# Once per build of the matrix: this CPU (native), generic x86-64 (no -march: SSE2,
+# what a distribution ships), x86-64-v2 (SSE4.2, every x86-64 CPU since about 2009) and
+# x86-64-v3 (AVX2 and FMA); the last two only on x86-64.
 if(FREQMC_OPENQMC_DIR)
-  foreach(flavour native generic)
+  set(freqmc_peer_flavours native generic)
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    list(APPEND freqmc_peer_flavours x86-64-v2 x86-64-v3)
+  endif()
+  foreach(flavour IN LISTS freqmc_peer_flavours)
     add_executable(bench_sampler_peers_${flavour} peers/openqmc.cpp)
     target_include_directories(bench_sampler_peers_${flavour} SYSTEM PRIVATE "${FREQMC_OPENQMC_DIR}/include")
     target_link_libraries(bench_sampler_peers_${flavour} PRIVATE freqmc::freqmc benchmark::benchmark_main)
-    target_compile_options(bench_sampler_peers_${flavour} PRIVATE -O3 -DNDEBUG $<$<STREQUAL:${flavour},native>:-march=native>)
+    if(flavour STREQUAL "generic")
+      target_compile_options(bench_sampler_peers_${flavour} PRIVATE -O3 -DNDEBUG)
+    else()
+      target_compile_options(bench_sampler_peers_${flavour} PRIVATE -O3 -DNDEBUG -march=${flavour})
+    endif()
   endforeach()
 endif()
 
