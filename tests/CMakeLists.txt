@@ -18,7 +18,8 @@ set(FREQMC_TESTS
   test_digests
   test_pixel_assert
   test_pixel_contract
-  test_draws)
+  test_draws
+  test_image)
 # The FFT-based parts, when FFTW3 was found.
 if(TARGET freqmc::fftw)
   list(APPEND FREQMC_TESTS test_fftw test_spectrum_fast test_power_variance test_convergence)

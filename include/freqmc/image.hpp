@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+// freqmc/image.hpp — the image error of Durand (2011) §3: pixels × time, lens and light.
+//   image/image_setup.hpp     P pixels per axis, the pixel filter, the weights
+//   image/filter.hpp          the pixel filter ℓ (box, tent) and its spectrum
+//   image/weight.hpp          an integration axis's weight w (uniform, hat) and its spectrum
+//   image/moving_texture.hpp  a scene with a finite, sheared spectrum (motion blur)
+//   image/image_pattern.hpp   a per-pixel sampler's draws over the image as one pattern
+//   image/render.hpp          the estimated, true and error images (eqs. 21, 22)
+//   image/image_spectrum.hpp  an image's spectrum across pixels
+//   image/prediction.hpp      the error image's spectrum from Ŝ and f̂ (eq. 23), Parseval
+#pragma once
+
+#include "freqmc/image/filter.hpp"
+#include "freqmc/image/image_pattern.hpp"
+#include "freqmc/image/image_setup.hpp"
+#include "freqmc/image/image_spectrum.hpp"
+#include "freqmc/image/moving_texture.hpp"
+#include "freqmc/image/prediction.hpp"
+#include "freqmc/image/render.hpp"
+#include "freqmc/image/weight.hpp"

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: MIT
+// The image error of Durand (2011) §3: the DFT of a rendered error image against the
+// replicas of the aliases inside the window (image/prediction.hpp), its reduction to
+// the error at DC for one pixel, Parseval, and bad input.
+#include <catch2/catch.hpp>
+
+#include <freqmc/analysis/aliasing.hpp>
+#include <freqmc/image/image_pattern.hpp>
+#include <freqmc/image/image_spectrum.hpp>
+#include <freqmc/image/moving_texture.hpp>
+#include <freqmc/image/prediction.hpp>
+#include <freqmc/image/render.hpp>
+#include <freqmc/integrands/trigonometric.hpp>
+#include <freqmc/samplers/poisson.hpp>
+#include <freqmc/samplers/sobol.hpp>
+
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <vector>
+
+using namespace freqmc;
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// A scanline texture moving over the shutter: waves below, near and far above the
+// pixel rate P = 16 (n = 21 and 40 alias across the pixel grid), moving both ways.
+MovingTexture<1, 1> scanline_texture() {
+  return MovingTexture<1, 1>(0.5, {{{3}, {1}, 0.5, 0.3}, {{21}, {-2}, 0.4, 1.1}, {{40}, {3}, 0.3, -0.5}});
+}
+double spectrum_mass(const MovingTexture<1, 1>& f) {
+  double s = 0;
+  for (const auto& t : f.spectrum_terms()) s += std::abs(t.coefficient);
+  return s;
+}
+
+// The rendered error image's rounding: pixel j sums n ≤ 2N contributions (the tent
+// covers two pixels; N samples per pixel), each at most (1/(P N))·F·P·1·max w = F·max w/N,
+// so sequential summation errs by at most n·ε·Σ|c| ≤ 2N·ε·2F·max w; the reference and
+// the DFT are compensated. Twice that for the second-order terms.
+double render_rounding(std::size_t N, double F, double max_weight) {
+  return 2.0 * (2.0 * static_cast<double>(N)) * kEps * (2.0 * F * max_weight);
+}
+
+template <int p>
+void require_spectra_agree(const ImageSpectrum<p>& measured, const ImageErrorPrediction<p>& predicted,
+                           double tolerance) {
+  REQUIRE(measured.values.size() == predicted.spectrum.values.size());
+  double largest = 0;
+  for (std::size_t w = 0; w < measured.values.size(); ++w) {
+    INFO("ω index " << w << ": measured " << measured.values[w] << ", predicted " << predicted.spectrum.values[w]);
+    CHECK(std::abs(measured.values[w] - predicted.spectrum.values[w]) <= tolerance);
+    largest = std::max(largest, std::abs(measured.values[w]));
+  }
+  // The identity is tested only if the error it predicts is well above the tolerance.
+  INFO("largest |Ê(ω)| " << largest << ", tolerance " << tolerance);
+  REQUIRE(largest > 4 * tolerance);
+}
+
+}  // namespace
+
+TEST_CASE("image error: the error image's DFT is the aliases inside the window, pixel-grid replicas included",
+          "[image][identity]") {
+  const auto f = scanline_texture();
+  const double F = spectrum_mass(f);
+  const std::int64_t P = 16;
+  const std::size_t N = 1;  // one sample per pixel: errors far above the truncation bound
+  const auto pattern = image_pattern<1, 1>(samplers::SobolSampler(3), P, N);
+
+  SECTION("tent filter, box shutter") {
+    const ImageSetup<1, 1> setup(P, PixelFilter::tent(), {IntegrationWeight::uniform()});
+    const auto measured = image_spectrum<1>(error_image(f, pattern, setup), P);
+    const auto predicted = predicted_error_spectrum(f, pattern, setup, 400);
+    REQUIRE(predicted.truncation_bound.has_value());
+    require_spectra_agree(measured, predicted,
+                          *predicted.truncation_bound + predicted.rounding_bound + render_rounding(N, F, 1.0));
+  }
+  SECTION("tent filter, hat shutter") {
+    const ImageSetup<1, 1> setup(P, PixelFilter::tent(), {IntegrationWeight::hat()});
+    const auto measured = image_spectrum<1>(error_image(f, pattern, setup), P);
+    const auto predicted = predicted_error_spectrum(f, pattern, setup, 200, 60);
+    REQUIRE(predicted.truncation_bound.has_value());
+    require_spectra_agree(measured, predicted,
+                          *predicted.truncation_bound + predicted.rounding_bound + render_rounding(N, F, 2.0));
+  }
+  SECTION("the box filter has no bound, and its replica sums still converge to the measured spectrum") {
+    const ImageSetup<1, 1> setup(P, PixelFilter::box(), {IntegrationWeight::uniform()});
+    const auto measured = image_spectrum<1>(error_image(f, pattern, setup), P);
+    const auto near = predicted_error_spectrum(f, pattern, setup, 50);
+    const auto far = predicted_error_spectrum(f, pattern, setup, 800);
+    CHECK_FALSE(near.truncation_bound.has_value());
+    double gap_near = 0, gap_far = 0;
+    for (std::size_t w = 0; w < measured.values.size(); ++w) {
+      gap_near = std::max(gap_near, std::abs(measured.values[w] - near.spectrum.values[w]));
+      gap_far = std::max(gap_far, std::abs(measured.values[w] - far.spectrum.values[w]));
+    }
+    INFO("max gap with S = 50: " << gap_near << ", with S = 800: " << gap_far);
+    CHECK(gap_far < gap_near);
+  }
+}
+
+TEST_CASE("image error: a 2-D image × time, the replicas of both pixel axes", "[image][identity]") {
+  const MovingTexture<2, 1> f(0.25, {{{2, 1}, {1}, 0.5, 0.2}, {{9, -3}, {-1}, 0.4, -1.0}, {{-1, 13}, {2}, 0.3, 0.7}});
+  double F = 0;
+  for (const auto& t : f.spectrum_terms()) F += std::abs(t.coefficient);
+  const std::int64_t P = 6;
+  const auto pattern = image_pattern<2, 1>(samplers::PoissonSampler(11), P, 1);
+  const ImageSetup<2, 1> setup(P, PixelFilter::tent(), {IntegrationWeight::uniform()});
+  const auto measured = image_spectrum<2>(error_image(f, pattern, setup), P);
+  const auto predicted = predicted_error_spectrum(f, pattern, setup, 48);
+  REQUIRE(predicted.truncation_bound.has_value());
+  // Four pixels (2 × 2 tent taps) per sample: the 1-D rounding bound with 2N → 4N.
+  require_spectra_agree(measured, predicted,
+                        *predicted.truncation_bound + predicted.rounding_bound + 2 * render_rounding(1, F, 1.0));
+}
+
+TEST_CASE("image error: one pixel reduces to the error at DC", "[image][identity]") {
+  // P = 1, the box filter (ℓ = 1, ℓ̂(m) = [m = 0]), the uniform weight: Ê(0) = e_0 = the
+  // pattern's error on f, which aliasing_error() gives from the same spectra.
+  const auto f = scanline_texture();
+  const auto pattern = image_pattern<1, 1>(samplers::SobolSampler(5), 1, 32);
+  const ImageSetup<1, 1> setup(1, PixelFilter::box(), {IntegrationWeight::uniform()});
+  const auto predicted = predicted_error_spectrum(f, pattern, setup, 0);
+  const auto e = error_image(f, pattern, setup);
+  std::vector<integrands::TrigonometricPolynomial<2>::Term> terms;
+  for (const auto& t : f.spectrum_terms())
+    if (t.image[0] != 0 || t.integration[0] != 0)
+      if (t.image[0] > 0) terms.push_back({Frequency<2>{t.image[0], t.integration[0]}, t.coefficient});
+  const integrands::TrigonometricPolynomial<2> g(0.5, terms);
+  const auto dc = aliasing_error(pattern, g, FrequencyGrid<2>(64));
+  REQUIRE(dc.bounded());
+  const double rounding = dc.rounding_bound + predicted.rounding_bound + 64 * kEps;
+  CHECK(std::abs(predicted.spectrum.values[0].real() - dc.value) <= *dc.truncation_bound + rounding);
+  CHECK(std::abs(predicted.spectrum.values[0].imag()) <= rounding);
+  CHECK(std::abs(e[0] - dc.value) <= *dc.truncation_bound + rounding);
+  CHECK(std::abs(e[0]) > 100 * rounding);  // a real error, not rounding
+}
+
+TEST_CASE("image error: Parseval, the L2 image error from the spectra", "[image][parseval]") {
+  // Σ_ω |Ê(ω)|² = P^-1 Σ_j e_j²: the predicted spectrum's energy against the directly
+  // summed squared pixel errors. |(|a|² − |b|²)| ≤ |a − b|(|a| + |b|) per ω.
+  const auto f = scanline_texture();
+  const std::int64_t P = 16;
+  const auto pattern = image_pattern<1, 1>(samplers::SobolSampler(9), P, 2);
+  const ImageSetup<1, 1> setup(P, PixelFilter::tent(), {IntegrationWeight::uniform()});
+  const auto e = error_image(f, pattern, setup);
+  double mean_square = 0;
+  for (double v : e) mean_square += v * v / static_cast<double>(P);
+  const auto predicted = predicted_error_spectrum(f, pattern, setup, 400);
+  const double delta = *predicted.truncation_bound + predicted.rounding_bound + render_rounding(2, spectrum_mass(f), 1.0);
+  double tolerance = 0;
+  for (const auto& v : predicted.spectrum.values) tolerance += delta * (2 * std::abs(v) + delta);
+  INFO("mean square " << mean_square << ", predicted energy " << predicted.spectrum.energy() << ", tolerance " << tolerance);
+  CHECK(std::abs(predicted.spectrum.energy() - mean_square) <= tolerance);
+  CHECK(tolerance < 0.5 * mean_square);
+  // And the measured spectrum's energy is the mean square to rounding (compensated DFT).
+  const auto measured = image_spectrum<1>(e, P);
+  CHECK(std::abs(measured.energy() - mean_square) <= 64 * kEps * mean_square);
+}
+
+TEST_CASE("image error: bad input is refused with a clear error", "[image][errors]") {
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_WITH((ImageSetup<1, 1>(0, PixelFilter::box())), Contains("pixels per axis, not 0"));
+  CHECK_THROWS_WITH((ImageSetup<2, 1>(std::int64_t{1} << 15, PixelFilter::box())), Contains("pixels per axis"));
+  CHECK_THROWS_WITH(PixelFilter(static_cast<FilterShape>(7)), Contains("pixel filter's shape"));
+  CHECK_THROWS_WITH(IntegrationWeight(static_cast<WeightShape>(-1)), Contains("integration weight's shape"));
+  CHECK_THROWS_WITH(image_spectrum<1>(std::vector<double>(15, 0.0), 16), Contains("has 16 values, not 15"));
+  CHECK_THROWS_WITH(image_spectrum<1>(std::vector<double>{0.0, std::nan("")}, 2), Contains("not finite"));
+  CHECK_THROWS_WITH((image_pattern<1, 1>(samplers::SobolSampler(1), 4, 0)), Contains("at least one sample"));
+  CHECK_THROWS_WITH((MovingTexture<1, 1>(0.0, {{{1}, {0}, std::nan(""), 0.0}})), Contains("must be finite"));
+  const auto pattern = image_pattern<1, 1>(samplers::SobolSampler(1), 4, 1);
+  const ImageSetup<1, 1> setup(4, PixelFilter::tent(), {IntegrationWeight::hat()});
+  CHECK_THROWS_WITH(predicted_error_spectrum(scanline_texture(), pattern, setup, -1), Contains("S = -1"));
+  CHECK_THROWS_WITH(predicted_error_spectrum(scanline_texture(), pattern, setup, 1, -2), Contains("R = -2"));
+}
