@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // freqmc/freqmc.hpp — everything but FFTW: patterns and renderer samplers, the
 // per-pixel query API and its bridge, integrands, exact spectra, the error as aliasing
-// at DC, power spectra, variance, sweeps. Needs Eigen only; the FFT module is
+// at DC, power spectra, variance, sweeps, the image error (§3). Needs Eigen only; the FFT module is
 // freqmc/fft.hpp.
 #pragma once
 
@@ -53,3 +53,4 @@
 #include "freqmc/analysis/sweep.hpp"
 #include "freqmc/analysis/sweep_result.hpp"
 #include "freqmc/analysis/variance.hpp"
+#include "freqmc/image.hpp"
