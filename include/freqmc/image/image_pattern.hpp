@@ -15,6 +15,7 @@
 
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/pattern.hpp"
+#include "freqmc/image/image_setup.hpp"
 #include "freqmc/samplers/bridge.hpp"
 #include "freqmc/samplers/contract.hpp"
 
@@ -40,9 +41,7 @@ SamplingPattern<ImageDim + IntegrationDim> image_pattern(
   static_assert(ImageDim == 1 || ImageDim == 2, "freqmc: an image has 1 or 2 axes");
   constexpr int Dim = ImageDim + IntegrationDim;
   detail::require_pixel_sampler<Sampler>();
-  const std::int64_t max_pixels = std::int64_t{1} << (ImageDim == 1 ? 24 : 14);
-  if (pixels < 1 || pixels > max_pixels)
-    detail::fail("an image of ", ImageDim, " axes needs 1 to ", max_pixels, " pixels per axis, not ", pixels);
+  detail::check_pixels<ImageDim>(pixels);
   if (samples == 0) detail::fail("an image's pattern needs at least one sample per pixel");
   if (static_cast<std::uint64_t>(samples) > static_cast<std::uint64_t>(sampler.samples_per_pixel()))
     detail::fail("an image's pattern of ", samples, " samples per pixel asks for more than the sampler's ",

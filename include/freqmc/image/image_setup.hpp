@@ -21,6 +21,22 @@
 
 namespace freqmc {
 
+namespace detail {
+
+/// The largest P of an image of p axes: pixel phases ω(2j + 1) mod 2P stay exact
+/// integers, and P^p pixels and their spectrum fit in memory.
+template <int ImageDim>
+inline constexpr std::int64_t kMaxPixels = ImageDim == 1 ? (std::int64_t{1} << 24) : (std::int64_t{1} << 14);
+
+/// Refuses P outside [1, kMaxPixels]: the one check of every image function.
+template <int ImageDim>
+void check_pixels(std::int64_t pixels) {
+  if (pixels < 1 || pixels > kMaxPixels<ImageDim>)
+    fail("an image of ", ImageDim, " axes needs 1 to ", kMaxPixels<ImageDim>, " pixels per axis, not ", pixels);
+}
+
+}  // namespace detail
+
 /// P pixels per image axis, the pixel filter and the integration axes' weights.
 /// @tparam ImageDim p, the image axes (1: a scanline, 2: an image).
 /// @tparam IntegrationDim q, the integration axes (time, lens, light), q ≥ 0.
@@ -36,9 +52,8 @@ class ImageSetup {
   static constexpr int integration_dimensions = IntegrationDim;
   /// p + q, the joint domain's dimension.
   static constexpr int dimension = ImageDim + IntegrationDim;
-  /// The largest P: pixel phases ω(2j + 1) mod 2P stay exact integers, and P^p pixels
-  /// and their spectrum fit in memory.
-  static constexpr std::int64_t max_pixels = ImageDim == 1 ? (std::int64_t{1} << 24) : (std::int64_t{1} << 14);
+  /// The largest P (detail::kMaxPixels).
+  static constexpr std::int64_t max_pixels = detail::kMaxPixels<ImageDim>;
 
   /// @param pixels P, per image axis.
   /// @param filter the pixel filter.
@@ -46,8 +61,7 @@ class ImageSetup {
   /// @pre 1 ≤ P ≤ max_pixels (throws freqmc::invalid_argument).
   ImageSetup(std::int64_t pixels, PixelFilter filter, std::array<IntegrationWeight, std::size_t{IntegrationDim}> weights = {})
       : pixels_(pixels), filter_(filter), weights_(weights) {
-    if (pixels < 1 || pixels > max_pixels)
-      detail::fail("an image of ", ImageDim, " axes needs 1 to ", max_pixels, " pixels per axis, not ", pixels);
+    detail::check_pixels<ImageDim>(pixels);
   }
 
   /// @return P.

@@ -20,6 +20,7 @@
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/phase.hpp"
 #include "freqmc/core/summation.hpp"
+#include "freqmc/image/image_setup.hpp"
 
 namespace freqmc {
 
@@ -78,9 +79,7 @@ inline std::vector<std::complex<double>> pixel_roots(std::int64_t P) {
 template <int ImageDim>
 ImageSpectrum<ImageDim> image_spectrum(const std::vector<double>& image, std::int64_t pixels) {
   static_assert(ImageDim == 1 || ImageDim == 2, "freqmc: an image has 1 or 2 axes");
-  if (pixels < 1 || pixels > (std::int64_t{1} << (ImageDim == 1 ? 24 : 14)))
-    detail::fail("an image of ", ImageDim, " axes needs 1 to ", std::int64_t{1} << (ImageDim == 1 ? 24 : 14),
-                 " pixels per axis, not ", pixels);
+  detail::check_pixels<ImageDim>(pixels);
   const auto P = static_cast<std::size_t>(pixels);
   const std::size_t count = ImageDim == 1 ? P : P * P;
   if (image.size() != count)
