@@ -19,7 +19,8 @@ set(FREQMC_TESTS
   test_pixel_assert
   test_pixel_contract
   test_draws
-  test_image)
+  test_image
+  test_image_scenes)
 # The FFT-based parts, when FFTW3 was found.
 if(TARGET freqmc::fftw)
   list(APPEND FREQMC_TESTS test_fftw test_spectrum_fast test_power_variance test_convergence)

@@ -10,6 +10,7 @@
 #include <freqmc/image/moving_texture.hpp>
 #include <freqmc/image/prediction.hpp>
 #include <freqmc/image/render.hpp>
+#include <freqmc/image/support_spectrum.hpp>
 #include <freqmc/integrands/trigonometric.hpp>
 #include <freqmc/samplers/poisson.hpp>
 #include <freqmc/samplers/sobol.hpp>
@@ -80,7 +81,7 @@ TEST_CASE("image error: the error image's DFT is the aliases inside the window, 
   SECTION("tent filter, hat shutter") {
     const ImageSetup<1, 1> setup(P, PixelFilter::tent(), {IntegrationWeight::hat()});
     const auto measured = image_spectrum<1>(error_image(f, pattern, setup), P);
-    const auto predicted = predicted_error_spectrum(f, pattern, setup, 200, 60);
+    const auto predicted = predicted_error_spectrum(f, pattern, setup, 200, {0, 60});
     REQUIRE(predicted.truncation_bound.has_value());
     require_spectra_agree(measured, predicted,
                           *predicted.truncation_bound + predicted.rounding_bound + render_rounding(N, F, 2.0));
@@ -160,6 +161,61 @@ TEST_CASE("image error: Parseval, the L2 image error from the spectra", "[image]
   CHECK(std::abs(measured.energy() - mean_square) <= 64 * kEps * mean_square);
 }
 
+TEST_CASE("image error: the pattern's spectrum on the support is the direct sum, to its stated accuracy",
+          "[image][accuracy]") {
+  // Against a long-double sum whose phases are exact: x = x_h + x_l, x_h its first 32
+  // bits, so k·x_h and k·x_l of an integer |k| < 2^20 have at most 52 and 41 significant
+  // bits, which long double holds with their fractions exactly; the sum's rounding is
+  // ~N·2^-64. Hard case: frequencies near 2^20 (the
+  // phases' reduction matters), weights of both signs, several blocks of points.
+  const std::size_t N = 3000;
+  RandomSequence rng(RandomStream(17, 0));
+  PointMatrix<3> points(3, static_cast<Eigen::Index>(N));
+  Eigen::VectorXd weights(static_cast<Eigen::Index>(N));
+  double mass = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    for (int d = 0; d < 3; ++d) points(d, static_cast<Eigen::Index>(i)) = rng.uniform();
+    weights[static_cast<Eigen::Index>(i)] = (rng.uniform() - 0.3) / static_cast<double>(N);
+    mass += std::fabs(weights[static_cast<Eigen::Index>(i)]);
+  }
+  const SamplingPattern<3> pattern(points, weights);
+  const std::int64_t big = (std::int64_t{1} << 20) - 3;
+  const std::vector<SceneFrequency<2, 1>> terms = {
+      {{0, 0}, {0}, 1.0}, {{big, -7}, {5}, 1.0}, {{-3, 1000}, {-big}, 1.0}, {{11, 12}, {13}, 1.0}};
+  const std::int64_t low = -9, span = 20;
+  const Eigen::MatrixXcd S = detail::support_spectrum<2, 1>(pattern, terms, low, span);
+  REQUIRE(S.rows() == span * span);
+  REQUIRE(S.cols() == 4);
+  const double bound = detail::support_spectrum_accuracy(N, 2, 1) * mass;
+  double worst = 0;
+  for (std::size_t t = 0; t < terms.size(); ++t)
+    for (std::int64_t lin = 0; lin < span * span; lin += 7) {
+      const std::int64_t m0 = lin % span + low, m1 = lin / span + low;
+      const long double k[3] = {static_cast<long double>(terms[t].image[0] - m0),
+                                static_cast<long double>(terms[t].image[1] - m1),
+                                static_cast<long double>(terms[t].integration[0])};
+      long double re = 0, im = 0;
+      for (std::size_t i = 0; i < N; ++i) {
+        long double turn = 0;
+        for (int d = 0; d < 3; ++d) {
+          const double x = points(d, static_cast<Eigen::Index>(i));
+          const double high = std::floor(x * 4294967296.0) / 4294967296.0;
+          const long double ph = k[d] * static_cast<long double>(high), pl = k[d] * static_cast<long double>(x - high);
+          turn += (ph - std::floor(ph)) + (pl - std::floor(pl));
+        }
+        const long double angle = -2.0L * 3.141592653589793238462643383279502884L * (turn - std::floor(turn));
+        re += weights[static_cast<Eigen::Index>(i)] * std::cos(angle);
+        im += weights[static_cast<Eigen::Index>(i)] * std::sin(angle);
+      }
+      const std::complex<double> got = S(static_cast<Eigen::Index>(lin), static_cast<Eigen::Index>(t));
+      const double err = std::abs(got - std::complex<double>(static_cast<double>(re), static_cast<double>(im)));
+      worst = std::max(worst, err);
+      CHECK(err <= bound);
+    }
+  INFO("worst error " << worst << ", bound " << bound);
+  CHECK(worst > 0);
+}
+
 TEST_CASE("image error: bad input is refused with a clear error", "[image][errors]") {
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH((ImageSetup<1, 1>(0, PixelFilter::box())), Contains("pixels per axis, not 0"));
@@ -173,5 +229,5 @@ TEST_CASE("image error: bad input is refused with a clear error", "[image][error
   const auto pattern = image_pattern<1, 1>(samplers::SobolSampler(1), 4, 1);
   const ImageSetup<1, 1> setup(4, PixelFilter::tent(), {IntegrationWeight::hat()});
   CHECK_THROWS_WITH(predicted_error_spectrum(scanline_texture(), pattern, setup, -1), Contains("S = -1"));
-  CHECK_THROWS_WITH(predicted_error_spectrum(scanline_texture(), pattern, setup, 1, -2), Contains("R = -2"));
+  CHECK_THROWS_WITH(predicted_error_spectrum(scanline_texture(), pattern, setup, 1, {0, -2}), Contains("R = -2"));
 }

@@ -3,10 +3,16 @@
 //   image/image_setup.hpp     P pixels per axis, the pixel filter, the weights
 //   image/filter.hpp          the pixel filter ℓ (box, tent) and its spectrum
 //   image/weight.hpp          an integration axis's weight w (uniform, hat) and its spectrum
+//   image/scene.hpp           what a scene is to the analysis: its true image and its
+//                             weighted spectrum on the support it declares
 //   image/moving_texture.hpp  a scene with a finite, sheared spectrum (motion blur)
+//   image/moving_box.hpp      edges sheared along time, a light or the lens: motion blur,
+//                             soft shadow, defocus, with closed-form pixel references
+//   image/scene_algebra.hpp   sums and products of scenes
 //   image/image_pattern.hpp   a per-pixel sampler's draws over the image as one pattern
 //   image/render.hpp          the estimated, true and error images (eqs. 21, 22)
 //   image/image_spectrum.hpp  an image's spectrum across pixels
+//   image/support_spectrum.hpp the pattern's spectrum on a scene's support, as one GEMM
 //   image/prediction.hpp      the error image's spectrum from Ŝ and f̂ (eq. 23), Parseval
 #pragma once
 
@@ -14,7 +20,11 @@
 #include "freqmc/image/image_pattern.hpp"
 #include "freqmc/image/image_setup.hpp"
 #include "freqmc/image/image_spectrum.hpp"
+#include "freqmc/image/moving_box.hpp"
 #include "freqmc/image/moving_texture.hpp"
 #include "freqmc/image/prediction.hpp"
 #include "freqmc/image/render.hpp"
+#include "freqmc/image/scene.hpp"
+#include "freqmc/image/scene_algebra.hpp"
+#include "freqmc/image/support_spectrum.hpp"
 #include "freqmc/image/weight.hpp"

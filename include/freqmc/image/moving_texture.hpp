@@ -9,8 +9,8 @@
 // integer so that f is periodic in t (the torus; a velocity that is not is the boundary
 // case of §4). Its spectrum is sheared: f̂(n_m, −e_m) = (a_m/2) e^{iφ_m} and
 // f̂(−n_m, e_m) = (a_m/2) e^{−iφ_m}, on the line ω_t = −v·ω_x. It is what every scene
-// needs to be analysed (image/prediction.hpp): its value, and its spectrum as a finite
-// list of terms.
+// needs to be analysed (image/scene.hpp): its value, its spectrum as a finite list of
+// terms, and from them the true image and the weighted spectrum.
 #pragma once
 
 #include <array>
@@ -24,20 +24,10 @@
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/phase.hpp"
 #include "freqmc/core/summation.hpp"
+#include "freqmc/image/image_setup.hpp"
+#include "freqmc/image/scene.hpp"
 
 namespace freqmc {
-
-/// One term of a scene's spectrum: f̂ at the joint frequency (image part, integration
-/// part).
-template <int ImageDim, int IntegrationDim>
-struct SceneFrequency {
-  /// The image frequency.
-  std::array<std::int64_t, std::size_t{ImageDim}> image;
-  /// The integration frequency.
-  std::array<std::int64_t, std::size_t{IntegrationDim}> integration;
-  /// f̂ there.
-  std::complex<double> coefficient;
-};
 
 /// A texture of translating sinusoids (see the file comment).
 /// @tparam ImageDim p.
@@ -98,6 +88,23 @@ class MovingTexture {
       sum.add(w.amplitude * c);
     }
     return sum.value();
+  }
+
+  /// The true image I(x_j), eq. (21), from the finite spectrum.
+  /// @param setup the pixels, filter and weights.
+  /// @return the P^p pixel values, j_0 fastest.
+  std::vector<double> true_image(const ImageSetup<ImageDim, IntegrationDim>& setup) const {
+    return detail::finite_true_image(spectrum_terms(), setup);
+  }
+
+  /// ĝ = f̂ ⊛_t ŵ, the weights' band R = cut.weight_band kept (image/scene.hpp).
+  /// @param setup the pixels, filter and weights.
+  /// @param cut the truncation (its harmonics are unused: the texture's are finite).
+  /// @pre 0 ≤ R ≤ 2^20 (throws freqmc::invalid_argument).
+  /// @return the terms, their mass and what the band leaves out.
+  WeightedSpectrum<ImageDim, IntegrationDim> weighted_spectrum(const ImageSetup<ImageDim, IntegrationDim>& setup,
+                                                               const SceneTruncation& cut) const {
+    return detail::finite_weighted_spectrum(spectrum_terms(), setup, cut);
   }
 
   /// The spectrum: the mean at 0 and each wave's two conjugate terms.

@@ -18,14 +18,16 @@
 // [m = 0]) it is Ê(0) = Σ_k ĝ(k) T(k): the error at DC of g, as aliasing_error() gives.
 // By Parseval the image's mean square error is Σ_ω |Ê(ω)|² (eqs. 24–26).
 //
-// Model only what the scene needs: ĝ is a finite list of terms (a, β) for a scene with
-// a finite spectrum and the weights' band |r_b| ≤ R (image/weight.hpp), so the pattern's
-// spectrum is evaluated exactly at the frequencies (a − ω − sP, β) alone, |s_a| ≤ S:
+// Model only what the scene needs: ĝ is the list of terms (a, β) of the support the scene
+// declares (image/scene.hpp: a finite spectrum times the weights' band, or a moving edge's
+// harmonics and the window around its sheared line), so the pattern's spectrum is
+// evaluated exactly at the frequencies (a − ω − sP, β) alone, |s_a| ≤ S:
 // #terms × ((2S + 1)P)^p frequencies, not a (2K + 1)^{p+q} cube. What the truncation
-// leaves out is bounded, with |T(k)| ≤ Σ|w_i| + 1 and F = Σ|f̂|, by
-//   (Σ|w_i| + 1)·F·[L_tail·W + L·W_tail],
-// L = Π_a Σ_s|λ̂|, L_tail ≥ Σ_{s outside} Π_a|λ̂| (≤ p·tail·L^{p−1}), and W, W_tail the
-// same for the weights. The box filter's replica sum diverges: there is no bound then.
+// leaves out is bounded, with |T(k)| ≤ Σ|w_i| + 1, G ≥ Σ|ĝ| and G_tail ≥ Σ|ĝ| outside
+// the support (the scene's mass and left_out), by
+//   (Σ|w_i| + 1)·[L_tail·G + L·G_tail],
+// L = Π_a Σ_s|λ̂|, L_tail ≥ Σ_{s outside} Π_a|λ̂| (≤ p·tail·L^{p−1}). The box filter's
+// replica sum diverges, and so does an edge's Σ|ĝ|: there is no bound then.
 #pragma once
 
 #include <array>
@@ -34,18 +36,16 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <map>
 #include <optional>
 #include <vector>
 
 #include "freqmc/core/error.hpp"
-#include "freqmc/core/frequency.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/summation.hpp"
 #include "freqmc/image/image_setup.hpp"
 #include "freqmc/image/image_spectrum.hpp"
-#include "freqmc/image/moving_texture.hpp"
-#include "freqmc/spectrum/direct.hpp"
+#include "freqmc/image/scene.hpp"
+#include "freqmc/image/support_spectrum.hpp"
 
 namespace freqmc {
 
@@ -57,118 +57,57 @@ struct ImageErrorPrediction {
   ImageSpectrum<ImageDim> spectrum;
   /// S, the replicas of the pixel grid kept per axis.
   std::int64_t replicas = 0;
-  /// R, the weights' band kept per integration axis.
-  std::int64_t weight_band = 0;
+  /// The part of the scene's weighted spectrum kept.
+  SceneTruncation truncation;
   /// ≥ |Ê(ω) − spectrum(ω)| for every ω, what the truncation leaves out; absent where no
   /// finite bound exists (the box filter).
   std::optional<double> truncation_bound;
-  /// ≥ the rounding error of every spectrum(ω): the exact spectra's accuracy
-  /// (kDirectAccuracy·Σ|w_i|) and the sums', times Σ|ℓ̂ ĝ| over the terms kept.
+  /// ≥ the rounding error of every spectrum(ω): the pattern's spectra's accuracy
+  /// (support_spectrum_accuracy·Σ|w_i|, image/support_spectrum.hpp) and the sums',
+  /// times Σ|ℓ̂ ĝ| over the terms kept.
   double rounding_bound = 0.0;
   /// The pattern's spectrum was evaluated at this many frequencies.
   std::size_t frequencies = 0;
 };
 
-namespace detail {
-
-/// ĝ = f̂ ⊛_t ŵ for a finite f̂ and the weights' band R: terms (a, β) with ĝ ≠ 0.
-template <class Scene, int ImageDim, int IntegrationDim>
-std::vector<SceneFrequency<ImageDim, IntegrationDim>> weighted_scene_terms(
-    const Scene& scene, const ImageSetup<ImageDim, IntegrationDim>& setup, std::int64_t R) {
-  using Key = std::array<std::int64_t, std::size_t{ImageDim + IntegrationDim}>;
-  std::map<Key, std::complex<double>> merged;
-  std::array<std::int64_t, std::size_t{IntegrationDim}> band{};
-  for (int b = 0; b < IntegrationDim; ++b) band[static_cast<std::size_t>(b)] = setup.weight(b).band(R);
-  for (const auto& term : scene.spectrum_terms()) {
-    std::array<std::int64_t, std::size_t{IntegrationDim}> r{};
-    for (int b = 0; b < IntegrationDim; ++b) r[static_cast<std::size_t>(b)] = -band[static_cast<std::size_t>(b)];
-    while (true) {
-      const double w = setup.weight_spectrum(r);
-      if (w != 0.0) {
-        Key key{};
-        for (int a = 0; a < ImageDim; ++a) key[static_cast<std::size_t>(a)] = term.image[static_cast<std::size_t>(a)];
-        for (int b = 0; b < IntegrationDim; ++b)
-          key[static_cast<std::size_t>(ImageDim + b)] =
-              term.integration[static_cast<std::size_t>(b)] + r[static_cast<std::size_t>(b)];
-        merged[key] += term.coefficient * w;
-      }
-      int b = 0;  // the next r in the box, the last axis slowest
-      for (; b < IntegrationDim; ++b) {
-        if (++r[static_cast<std::size_t>(b)] <= band[static_cast<std::size_t>(b)]) break;
-        r[static_cast<std::size_t>(b)] = -band[static_cast<std::size_t>(b)];
-      }
-      if (b == IntegrationDim) break;
-    }
-  }
-  std::vector<SceneFrequency<ImageDim, IntegrationDim>> terms;
-  for (const auto& [key, c] : merged) {
-    if (c == std::complex<double>{}) continue;
-    SceneFrequency<ImageDim, IntegrationDim> t{};
-    for (int a = 0; a < ImageDim; ++a) t.image[static_cast<std::size_t>(a)] = key[static_cast<std::size_t>(a)];
-    for (int b = 0; b < IntegrationDim; ++b)
-      t.integration[static_cast<std::size_t>(b)] = key[static_cast<std::size_t>(ImageDim + b)];
-    t.coefficient = c;
-    terms.push_back(t);
-  }
-  return terms;
-}
-
-}  // namespace detail
-
 /// The error image's spectrum Ê(ω) from Ŝ and f̂ (see the file comment), without
 /// rendering.
-/// @tparam Scene a scene with a finite spectrum (its spectrum_terms(), image/moving_texture.hpp).
+/// @tparam Scene a scene of the setup's p and q (image/scene.hpp).
 /// @tparam Pattern a SamplingPattern<p + q> or its view, image axes first.
 /// @param scene f.
 /// @param pattern S over the joint domain.
 /// @param setup the pixels, the filter and the weights.
 /// @param replicas S ≥ 0, the replicas of the pixel grid kept per image axis.
-/// @param weight_band R ≥ 0, the band of the weights' spectra kept (the uniform weight
-///        needs none).
-/// @pre S ≥ 0, R ≥ 0, and the frequencies (the number of terms × ((2S + 1)P)^p) fit in memory and
+/// @param cut the part of the scene's weighted spectrum kept (its harmonics H and band
+///        R; a finite scene under the uniform weight needs neither).
+/// @pre 0 ≤ S, H, R ≤ 2^20, and the frequencies (the number of terms × ((2S + 1)P)^p) fit in memory and
 ///      below 2^48 (throws freqmc::invalid_argument).
 /// @return the prediction, its truncation bound (none for the box filter) and rounding
 ///         bound.
 template <class Scene, class Pattern, int ImageDim, int IntegrationDim>
 ImageErrorPrediction<ImageDim> predicted_error_spectrum(const Scene& scene, const Pattern& pattern,
                                                         const ImageSetup<ImageDim, IntegrationDim>& setup,
-                                                        std::int64_t replicas, std::int64_t weight_band = 0) {
+                                                        std::int64_t replicas, const SceneTruncation& cut = {}) {
   constexpr int Dim = ImageDim + IntegrationDim;
-  static_assert(Scene::image_dimensions == ImageDim && Scene::integration_dimensions == IntegrationDim,
-                "freqmc: the scene's image and integration axes must be the setup's");
+  detail::check_scene<Scene, ImageDim, IntegrationDim>();
   static_assert(std::decay_t<Pattern>::dimension == Dim,
                 "freqmc: the pattern must cover the joint domain, image axes then integration axes");
   if (replicas < 0 || replicas > (std::int64_t{1} << 20))
     detail::fail("the replicas of the pixel grid kept, S = ", replicas, ", must lie in [0, 2^20]");
-  if (weight_band < 0 || weight_band > (std::int64_t{1} << 20))
-    detail::fail("the weights' band kept, R = ", weight_band, ", must lie in [0, 2^20]");
   const std::int64_t P = setup.pixels();
-  const auto g = detail::weighted_scene_terms(scene, setup, weight_band);
+  const WeightedSpectrum<ImageDim, IntegrationDim> weighted = scene.weighted_spectrum(setup, cut);
+  const auto& g = weighted.terms;
   // m = ω + sP over [−SP, SP + P) per image axis: M values, M^p combinations.
   const std::int64_t span = (2 * replicas + 1) * P;
   std::size_t per_term = 1;
   for (int a = 0; a < ImageDim; ++a) per_term *= static_cast<std::size_t>(span);
-  detail::check_allocation(g.size() * per_term, 2 * sizeof(double) + Dim * sizeof(double),
-                           "the pattern's spectrum at the image error's frequencies");
-  Eigen::Matrix<double, Dim, Eigen::Dynamic> ks(Dim, static_cast<Eigen::Index>(g.size() * per_term));
-  Eigen::Index column = 0;
-  for (const auto& term : g)
-    for (std::size_t lin = 0; lin < per_term; ++lin) {
-      std::size_t rest = lin;
-      for (int a = 0; a < ImageDim; ++a) {
-        const std::int64_t m = static_cast<std::int64_t>(rest % static_cast<std::size_t>(span)) - replicas * P;
-        rest /= static_cast<std::size_t>(span);
-        ks(a, column) = static_cast<double>(term.image[static_cast<std::size_t>(a)] - m);
-      }
-      for (int b = 0; b < IntegrationDim; ++b)
-        ks(ImageDim + b, column) = static_cast<double>(term.integration[static_cast<std::size_t>(b)]);
-      ++column;
-    }
-  const Eigen::VectorXcd S = direct_spectrum(pattern, FrequencyList<Dim>(std::move(ks)));
+  // Ŝ(a − m, β) for every term and m, column t, row lin(m) (image/support_spectrum.hpp).
+  const Eigen::MatrixXcd spectra = detail::support_spectrum<ImageDim, IntegrationDim>(pattern, g, -replicas * P, span);
+  const std::complex<double>* S = spectra.data();
 
   ImageErrorPrediction<ImageDim> out;
   out.replicas = replicas;
-  out.weight_band = weight_band;
+  out.truncation = cut;
   out.frequencies = g.size() * per_term;
   out.spectrum.pixels = P;
   out.spectrum.values.assign(setup.pixel_count(), {0.0, 0.0});
@@ -192,7 +131,7 @@ ImageErrorPrediction<ImageDim> predicted_error_spectrum(const Scene& scene, cons
       if (L != 0.0)
         for (std::size_t t = 0; t < g.size(); ++t) {
           // T(k) = conj Ŝ(k) − [k = 0], k = (a − m, β).
-          std::complex<double> T = std::conj(S[static_cast<Eigen::Index>(t * per_term + lin)]);
+          std::complex<double> T = std::conj(S[t * per_term + lin]);
           bool zero = true;
           for (int a = 0; a < ImageDim; ++a)
             zero = zero && g[t].image[static_cast<std::size_t>(a)] == m[static_cast<std::size_t>(a)];
@@ -215,22 +154,16 @@ ImageErrorPrediction<ImageDim> predicted_error_spectrum(const Scene& scene, cons
   }
 
   // The bounds (file comment).
-  CompensatedSum abs_weights, f_mass;
+  CompensatedSum abs_weights;
   for (std::size_t i = 0; i < pattern.size(); ++i) abs_weights.add(std::fabs(pattern.weight(i)));
-  for (const auto& term : scene.spectrum_terms()) f_mass.add(std::abs(term.coefficient));
   const double W1 = abs_weights.value();
   const double eps = std::numeric_limits<double>::epsilon();
-  out.rounding_bound = (detail::kDirectAccuracy * W1 + 8.0 * eps * (W1 + 1.0)) * window_mass;
+  out.rounding_bound =
+      (detail::support_spectrum_accuracy(pattern.size(), ImageDim, IntegrationDim) * W1 + 8.0 * eps * (W1 + 1.0)) * window_mass;
   const PixelFilter& filter = setup.filter();
   const double L_full = std::pow(filter.replica_sum_bound(), ImageDim);
   const double L_tail = ImageDim * filter.replica_tail_bound(replicas) * std::pow(filter.replica_sum_bound(), ImageDim - 1);
-  double W_full = 1.0, W_tail = 0.0;
-  for (int b = 0; b < IntegrationDim; ++b) {
-    const IntegrationWeight& w = setup.weight(b);
-    W_tail = W_tail * w.spectrum_sum() + W_full * w.tail_bound(w.band(weight_band));
-    W_full *= w.spectrum_sum();
-  }
-  const double bound = (W1 + 1.0) * f_mass.value() * (L_tail * W_full + L_full * W_tail);
+  const double bound = (W1 + 1.0) * (L_tail * weighted.mass + L_full * weighted.left_out);
   if (std::isfinite(bound)) out.truncation_bound = bound;
   return out;
 }

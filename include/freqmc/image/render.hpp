@@ -6,9 +6,7 @@
 // per-pixel samples, image/image_pattern.hpp, or one pattern over the whole image), the
 // estimated image is eq. (22), the samples weighted by the filter and the weights:
 //   I_S(x_j) = Σ_i w_i f(y_i) ℓ(x_j − x_i) w(t_i).
-// For a scene with a finite spectrum the true image (21) is the finite sum
-//   I(x_j) = Σ_{(a,b)} f̂(a, b) ℓ̂(a) ŵ(−b) e^{2πi a·x_j}
-// (∫ e^{2πi a·x} ℓ(x_j − x) dx = ℓ̂(a) e^{2πi a·x_j}, ∫ e^{2πi b·t} w(t) dt = ŵ(−b)).
+// The true image (21) is each scene's closed form (image/scene.hpp).
 #pragma once
 
 #include <array>
@@ -23,25 +21,11 @@
 #include "freqmc/core/phase.hpp"
 #include "freqmc/core/summation.hpp"
 #include "freqmc/image/image_setup.hpp"
+#include "freqmc/image/scene.hpp"
 
 namespace freqmc {
 
 namespace detail {
-
-/// The turn a·x_j mod 1 of pixel j, Σ_a a_a(2j_a + 1)/(2P) mod 1, in integers reduced
-/// mod 2P (exact for any |a| < 2^40 and P ≤ 2^24), then divided by 2P (one rounding).
-template <int ImageDim>
-double pixel_turn(const std::array<std::int64_t, std::size_t{ImageDim}>& a, const std::array<std::int64_t, std::size_t{ImageDim}>& j,
-                  std::int64_t P) noexcept {
-  const std::int64_t period = 2 * P;
-  std::int64_t sum = 0;
-  for (int d = 0; d < ImageDim; ++d) {
-    const std::int64_t r = a[static_cast<std::size_t>(d)] % period;  // |r| < 2P ≤ 2^25
-    sum = (sum + r * (2 * j[static_cast<std::size_t>(d)] + 1)) % period;
-  }
-  if (sum < 0) sum += period;
-  return static_cast<double>(sum) / static_cast<double>(period);  // the integers exact, the quotient rounded once
-}
 
 /// The pixels (raw index, not wrapped) whose filter covers image coordinate u = x·P on
 /// one axis, and the filter's value P·λ there: at most three for the profiles here.
@@ -79,8 +63,7 @@ template <class Scene, class Pattern, int ImageDim, int IntegrationDim>
 std::vector<double> estimated_image(const Scene& scene, const Pattern& pattern,
                                     const ImageSetup<ImageDim, IntegrationDim>& setup) {
   constexpr int Dim = ImageDim + IntegrationDim;
-  static_assert(Scene::image_dimensions == ImageDim && Scene::integration_dimensions == IntegrationDim,
-                "freqmc: the scene's image and integration axes must be the setup's");
+  detail::check_scene<Scene, ImageDim, IntegrationDim>();
   static_assert(std::decay_t<Pattern>::dimension == Dim,
                 "freqmc: the pattern must cover the joint domain, image axes then integration axes");
   const std::int64_t P = setup.pixels();
@@ -108,35 +91,15 @@ std::vector<double> estimated_image(const Scene& scene, const Pattern& pattern,
   return image;
 }
 
-/// The true image I(x_j), eq. (21), from the scene's finite spectrum.
-/// @tparam Scene a scene with spectrum_terms() (image/moving_texture.hpp).
+/// The true image I(x_j), eq. (21): the scene's own closed form (image/scene.hpp).
+/// @tparam Scene a scene of the setup's p and q.
 /// @param scene f.
 /// @param setup the pixels, filter and weights.
 /// @return the P^p pixel values, j_0 fastest.
 template <class Scene, int ImageDim, int IntegrationDim>
 std::vector<double> reference_image(const Scene& scene, const ImageSetup<ImageDim, IntegrationDim>& setup) {
-  static_assert(Scene::image_dimensions == ImageDim && Scene::integration_dimensions == IntegrationDim,
-                "freqmc: the scene's image and integration axes must be the setup's");
-  const auto terms = scene.spectrum_terms();
-  std::vector<double> image(setup.pixel_count(), 0.0);
-  for (std::size_t index = 0; index < image.size(); ++index) {
-    const auto j = setup.pixel(index);
-    CompensatedSum sum;
-    for (const auto& term : terms) {
-      std::array<std::int64_t, std::size_t{IntegrationDim}> minus_b{};
-      for (int b = 0; b < IntegrationDim; ++b)
-        minus_b[static_cast<std::size_t>(b)] = -term.integration[static_cast<std::size_t>(b)];
-      const double window = setup.filter_spectrum(term.image) * setup.weight_spectrum(minus_b);
-      if (window == 0.0) continue;
-      double s = 0, c = 0;
-      detail::sincos_turn(detail::pixel_turn<ImageDim>(term.image, j, setup.pixels()), s, c);
-      // Re(f̂ e^{2πiθ}) = Re f̂ cos − Im f̂ sin: the terms come in conjugate pairs, so the
-      // imaginary parts cancel and the real parts are the image.
-      sum.add(window * (term.coefficient.real() * c - term.coefficient.imag() * s));
-    }
-    image[index] = sum.value();
-  }
-  return image;
+  detail::check_scene<Scene, ImageDim, IntegrationDim>();
+  return scene.true_image(setup);
 }
 
 /// The error image e_j = I_S(x_j) − I(x_j).

@@ -13,9 +13,11 @@
 #pragma once
 
 #include <cmath>
+#include <complex>
 
 #include "freqmc/core/constants.hpp"
 #include "freqmc/core/error.hpp"
+#include "freqmc/core/phase.hpp"
 
 namespace freqmc {
 
@@ -58,6 +60,33 @@ class IntegrationWeight {
     if (shape_ == WeightShape::uniform || r % 2 == 0) return 0.0;
     const double z = detail::pi * static_cast<double>(r);
     return -4.0 / (z * z);
+  }
+
+  /// The Fourier transform at a real frequency, ∫_0^1 w(t) e^{−2πiνt} dt: what a scene
+  /// moving at a velocity that is not an integer sees (image/moving_box.hpp). Both profiles
+  /// are symmetric about ½, so it is e^{−iπν} times a real window.
+  /// @param nu ν, finite.
+  /// @return e^{−iπν} sinc(πν) (uniform), e^{−iπν} sinc²(πν/2) (hat); spectrum(r) at an
+  ///         integer r.
+  std::complex<double> transform(double nu) const noexcept {
+    if (nu == 0.0) return 1.0;
+    // The half turns ν/2 and ν/4 reduced mod 1 exactly (a double's fraction is exact).
+    const double half = 0.5 * nu;
+    double s = 0, c = 0;
+    detail::sincos_turn(-(half - detail::nearest_integer(half)), s, c);
+    double window = 0.0;
+    if (shape_ == WeightShape::uniform) {
+      double sn = 0, cn = 0;
+      detail::sincos_turn(half - detail::nearest_integer(half), sn, cn);  // sin(πν)
+      window = sn / (detail::pi * nu);
+    } else {
+      const double quarter = 0.25 * nu;
+      double sn = 0, cn = 0;
+      detail::sincos_turn(quarter - detail::nearest_integer(quarter), sn, cn);  // sin(πν/2)
+      const double v = sn / (0.5 * detail::pi * nu);
+      window = v * v;
+    }
+    return {window * c, window * s};
   }
 
   /// The frequencies r with ŵ(r) ≠ 0 that a truncation at |r| ≤ R keeps: R itself, or 0

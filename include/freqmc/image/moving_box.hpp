@@ -1,0 +1,419 @@
+// SPDX-License-Identifier: MIT
+// freqmc/image/moving_box.hpp — the scenes of Durand (2011) §3 with edges: a box profile
+// sheared along the integration axes. Motion blur, a soft shadow and defocus are one
+// scene to the analysis, an edge whose position moves linearly with the integration
+// coordinate (time, the point on a linear light, the point on the lens):
+//
+//   f(x, t) = outside + (inside − outside)·[frac(n·x − v·t − c) < a],
+//
+// the stripes n·x ∈ [c + v·t, c + v·t + a) mod 1 of an integer direction n ≠ 0 (periodic
+// in x; on the torus an edge comes with its return edge), moving at the velocities v_b
+// along n per unit of integration axis b. v need not be an integer: f is then not
+// periodic in t, and its spectrum is the exact Fourier coefficient on [0, 1)^q.
+//
+// Spectrum. With g(s) = [frac(s) < a], ĝ_k = a e^{−iπka} sinc(πka), and Ŵ_b the weight's
+// transform at a real frequency (image/weight.hpp), the scene times the weights is
+//   ĝ(kn, β) = (inside − outside)·ĝ_k e^{−2πikc} Π_b Ŵ_b(k v_b + β_b)   (+ outside·Ŵ(β) at k = 0)
+// and zero off the multiples of n: the energy lies on the sheared line β = −k·v, windowed
+// by the weight. |ĝ_k| ~ 1/(π|k|), so Σ|ĝ| diverges: no truncation bound exists (as for
+// the 1-D discontinuous families), only convergence. The support kept is |k| ≤ H and
+// |β_b + k v_b| ≤ R (SceneTruncation): (2H + 1)(2R + 1)^q terms, not a cube.
+//
+// True image. Under the pixel filter and the weights, x − x_j and t − ½ are sums of
+// independent uniform variables (the box filter: one of width 1/P per axis; the tent: two;
+// the uniform weight: one of width 1; the hat: two of width ½), so s = n·x − v·t − c is
+//   S = s_j + Σ_k α_k U_k,  U_k uniform on [−½, ½],  s_j = n·x_j − v·½ − c,
+// and I(x_j) = outside + (inside − outside)·Σ_m P(m ≤ S < m + a). The distribution of a
+// sum of uniforms is a box spline with the closed-form distribution function
+//   F(s) = (m!·Π α_k)^{-1} Σ_{ε ∈ {0,1}^m} (−1)^{|ε|} (s − s_j + A/2 − ε·α)_+^m,  A = Σ α_k,
+// evaluated for s ≤ s_j (F(s) = 1 − F(2s_j − s) above, by symmetry) in double-double
+// arithmetic: the terms are at most (A/2)^m and the result is divided by m!Πα, so the
+// rounding is at most κ·(m + 2)·2^-100 with κ = A^m/(m!Πα), kept below 2^-53 (an image
+// whose shears differ by more than that is refused rather than given a wrong reference).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "freqmc/core/constants.hpp"
+#include "freqmc/core/double_double.hpp"
+#include "freqmc/core/error.hpp"
+#include "freqmc/core/pattern.hpp"
+#include "freqmc/core/phase.hpp"
+#include "freqmc/image/image_setup.hpp"
+#include "freqmc/image/scene.hpp"
+
+namespace freqmc {
+
+namespace detail {
+
+/// At most this many uniform components: two per image axis and per integration axis.
+inline constexpr int kMaxUniforms = 10;
+
+/// The box spline's distribution function F(s) for s ≤ s_j (see the file comment): the
+/// offsets z = s − s_j + A/2 ≥ 0 less every corner ε·α, raised to the m-th power.
+inline DoubleDouble box_spline_lower(DoubleDouble z, const DoubleDouble* corners, const int* parity, int count,
+                                     int m) noexcept {
+  DoubleDouble sum{};
+  for (int e = 0; e < count; ++e) {
+    const DoubleDouble u = dd_sum(z, {-corners[e].hi, -corners[e].lo});
+    if (u.hi <= 0.0) continue;
+    DoubleDouble power = u;
+    for (int i = 1; i < m; ++i) power = dd_product(power, u);
+    sum = dd_sum(sum, parity[e] != 0 ? DoubleDouble{-power.hi, -power.lo} : power);
+  }
+  return sum;
+}
+
+/// P(frac(S) < a) for S = s_j + Σ α_k U_k (see the file comment).
+class UniformSumBox {
+ public:
+  /// @param alpha the widths α_k > 0, at most kMaxUniforms.
+  /// @param m their count.
+  /// @param width a.
+  UniformSumBox(const double* alpha, int m, double width) : m_(m), width_(width) {
+    DoubleDouble total{}, norm{1.0, 0.0};
+    for (int k = 0; k < m; ++k) {
+      total = dd_sum(total, {alpha[k], 0.0});
+      norm = dd_product(norm, alpha[k] * static_cast<double>(k + 1));  // m!·Πα, k + 1 exact
+    }
+    half_ = dd_product(total, 0.5);
+    inverse_norm_ = 1.0 / norm.hi;
+    count_ = 1 << m;
+    for (int e = 0; e < count_; ++e) {
+      DoubleDouble c{};
+      int bits = 0;
+      for (int k = 0; k < m; ++k)
+        if ((e >> k) & 1) {
+          c = dd_sum(c, {alpha[k], 0.0});
+          ++bits;
+        }
+      corners_[static_cast<std::size_t>(e)] = c;
+      parity_[static_cast<std::size_t>(e)] = bits & 1;
+    }
+    // κ = A^m/(m!Πα) (file comment), the ill-conditioning of the corner sum.
+    kappa_ = std::pow(total.hi, m) / norm.hi;
+  }
+  /// @return κ, whose product with (m + 2)·2^-100 bounds the rounding of F.
+  double condition() const noexcept { return kappa_; }
+
+  /// @param centre s_j.
+  /// @return P(frac(S) < a).
+  double operator()(DoubleDouble centre) const noexcept {
+    if (m_ == 0) {
+      const double f = centre.hi - std::floor(centre.hi);
+      const double fraction = f + centre.lo;  // the tiny part only matters at an edge
+      return (fraction - std::floor(fraction)) < width_ ? 1.0 : 0.0;
+    }
+    const DoubleDouble lo = dd_sum(centre, {-half_.hi, -half_.lo});
+    const DoubleDouble hi = dd_sum(centre, half_);
+    DoubleDouble total{};
+    const auto first = static_cast<std::int64_t>(std::floor(lo.hi)) - 1;
+    const auto last = static_cast<std::int64_t>(std::floor(hi.hi)) + 1;
+    for (std::int64_t j = first; j <= last; ++j) {
+      const auto jd = static_cast<double>(j);
+      const DoubleDouble end = dd_sum({jd, 0.0}, {width_, 0.0});
+      total = dd_sum(total, dd_sum(cdf(end, centre, lo, hi), negate(cdf({jd, 0.0}, centre, lo, hi))));
+    }
+    return total.hi + total.lo;
+  }
+
+ private:
+  static DoubleDouble negate(DoubleDouble a) noexcept { return {-a.hi, -a.lo}; }
+  static bool less_equal(DoubleDouble a, DoubleDouble b) noexcept {
+    const DoubleDouble d = dd_sum(a, negate(b));
+    return d.hi <= 0.0;
+  }
+  DoubleDouble cdf(DoubleDouble s, DoubleDouble centre, DoubleDouble lo, DoubleDouble hi) const noexcept {
+    if (less_equal(s, lo)) return {};
+    if (less_equal(hi, s)) return {1.0, 0.0};
+    const DoubleDouble offset = dd_sum(s, negate(centre));
+    const bool upper = offset.hi > 0.0;  // F(s) = 1 − F(2 s_j − s)
+    const DoubleDouble z = dd_sum(upper ? negate(offset) : offset, half_);
+    const DoubleDouble lower =
+        dd_product(box_spline_lower(z, corners_.data(), parity_.data(), count_, m_), inverse_norm_);
+    return upper ? dd_sum({1.0, 0.0}, negate(lower)) : lower;
+  }
+
+  int m_;
+  double width_;
+  int count_ = 1;
+  DoubleDouble half_{};
+  double inverse_norm_ = 1.0;
+  double kappa_ = 1.0;
+  std::array<DoubleDouble, std::size_t{1} << kMaxUniforms> corners_{};
+  std::array<int, std::size_t{1} << kMaxUniforms> parity_{};
+};
+
+}  // namespace detail
+
+/// A box profile sheared along the integration axes (see the file comment): motion blur,
+/// a soft shadow or defocus.
+/// @tparam ImageDim p.
+/// @tparam IntegrationDim q ≥ 1.
+template <int ImageDim, int IntegrationDim>
+class MovingBox {
+  static_assert(IntegrationDim >= 1 && IntegrationDim <= 3, "freqmc: a moving box moves along 1 to 3 integration axes");
+
+ public:
+  /// p.
+  static constexpr int image_dimensions = ImageDim;
+  /// q.
+  static constexpr int integration_dimensions = IntegrationDim;
+  /// p + q.
+  static constexpr int dimension = ImageDim + IntegrationDim;
+
+  /// @param direction n, the stripes' integer normal (the box repeats |n| times across
+  ///        the image along it).
+  /// @param offset c, where the box starts along n at t = 0.
+  /// @param width a, the box's width along n, in (0, 1).
+  /// @param velocity v_b, how far the box moves along n per unit of integration axis b.
+  /// @param inside the value in the box.
+  /// @param outside the value outside it.
+  /// @pre n ≠ 0 with |n_a| < 2^20; c, v and the values finite, |v_b| ≤ 2^20; 0 < a < 1
+  ///      (throws freqmc::invalid_argument).
+  MovingBox(std::array<std::int64_t, std::size_t{ImageDim}> direction, double offset, double width,
+            std::array<double, std::size_t{IntegrationDim}> velocity, double inside = 1.0, double outside = 0.0)
+      : n_(direction), c_(offset), a_(width), v_(velocity), inside_(inside), outside_(outside) {
+    bool zero = true;
+    for (std::int64_t k : n_) {
+      if (k <= -(std::int64_t{1} << 20) || k >= (std::int64_t{1} << 20))
+        detail::fail("a moving box's direction component ", k, " is past ±2^20");
+      zero = zero && k == 0;
+    }
+    if (zero) detail::fail("a moving box needs a direction n ≠ 0");
+    if (!std::isfinite(offset)) detail::fail("a moving box's offset ", offset, " is not finite");
+    if (!(width > 0.0 && width < 1.0)) detail::fail("a moving box's width ", width, " must lie in (0, 1)");
+    for (double v : v_)
+      if (!(std::fabs(v) <= 1048576.0)) detail::fail("a moving box's velocity ", v, " must be finite, at most 2^20");
+    if (!std::isfinite(inside) || !std::isfinite(outside))
+      detail::fail("a moving box's values ", inside, " and ", outside, " must be finite");
+  }
+
+  /// @return n.
+  const std::array<std::int64_t, std::size_t{ImageDim}>& direction() const noexcept { return n_; }
+  /// @return v.
+  const std::array<double, std::size_t{IntegrationDim}>& velocity() const noexcept { return v_; }
+
+  /// f(x, t).
+  /// @param y the joint point, image coordinates first.
+  /// @return inside or outside.
+  double operator()(const Point<ImageDim + IntegrationDim>& y) const noexcept {
+    double s = -c_;
+    for (int a = 0; a < ImageDim; ++a) s += static_cast<double>(n_[static_cast<std::size_t>(a)]) * y[a];
+    for (int b = 0; b < IntegrationDim; ++b) s -= v_[static_cast<std::size_t>(b)] * y[ImageDim + b];
+    return s - std::floor(s) < a_ ? inside_ : outside_;
+  }
+
+  /// ĝ at (kn, β) for a setup's weights (see the file comment); the uniform weights give
+  /// the scene's own spectrum f̂.
+  /// @param weights the weight of each integration axis.
+  /// @param k the harmonic along n.
+  /// @param beta the integration frequency β.
+  /// @return the coefficient.
+  std::complex<double> coefficient(const std::array<IntegrationWeight, std::size_t{IntegrationDim}>& weights,
+                                   std::int64_t k, const std::array<std::int64_t, std::size_t{IntegrationDim}>& beta) const {
+    std::complex<double> window = 1.0;
+    for (int b = 0; b < IntegrationDim; ++b) {
+      const double kd = static_cast<double>(k);
+      // ν = k v_b + β_b: the product split exactly, one rounding in the sum.
+      const double p = kd * v_[static_cast<std::size_t>(b)];
+      const double nu = p + static_cast<double>(beta[static_cast<std::size_t>(b)]) +
+                        std::fma(kd, v_[static_cast<std::size_t>(b)], -p);
+      window *= weights[static_cast<std::size_t>(b)].transform(nu);
+    }
+    if (k == 0) return (outside_ + (inside_ - outside_) * a_) * window;
+    // ĝ_k e^{−2πikc} = e^{−2πik(a/2 + c)} sin(πka)/(πk), the turns reduced exactly.
+    const double kd = static_cast<double>(k);
+    double s = 0, cs = 0, sn = 0, cn = 0;
+    detail::sincos_turn(-(detail::phase(kd, 0.5 * a_) + detail::phase(kd, c_)), s, cs);
+    detail::sincos_turn(detail::phase(kd, 0.5 * a_), sn, cn);  // sin(πka)
+    const double magnitude = (inside_ - outside_) * sn / (detail::pi * kd);
+    return std::complex<double>(magnitude * cs, magnitude * s) * window;
+  }
+
+  /// f̂ at an integer frequency (the uniform weights).
+  /// @param image m.
+  /// @param integration β.
+  /// @return f̂(m, β): zero unless m is a multiple kn of the direction.
+  std::complex<double> spectrum(const std::array<std::int64_t, std::size_t{ImageDim}>& image,
+                                const std::array<std::int64_t, std::size_t{IntegrationDim}>& integration) const {
+    std::int64_t k = 0;
+    for (int a = 0; a < ImageDim; ++a)
+      if (n_[static_cast<std::size_t>(a)] != 0) {
+        if (image[static_cast<std::size_t>(a)] % n_[static_cast<std::size_t>(a)] != 0) return 0.0;
+        k = image[static_cast<std::size_t>(a)] / n_[static_cast<std::size_t>(a)];
+        break;
+      }
+    for (int a = 0; a < ImageDim; ++a)
+      if (image[static_cast<std::size_t>(a)] != k * n_[static_cast<std::size_t>(a)]) return 0.0;
+    return coefficient({}, k, integration);
+  }
+
+  /// ĝ on the support |k| ≤ H, |β_b + k v_b| ≤ R (see the file comment).
+  /// @param setup the pixels, filter and weights.
+  /// @param cut H and R.
+  /// @pre 0 ≤ H, R ≤ 2^20 and (2H + 1)(2R + 1)^q ≤ 2^32 (throws freqmc::invalid_argument).
+  /// @return the nonzero terms; mass and left_out are infinite (an edge's Σ|ĝ| diverges)
+  ///         unless inside = outside.
+  WeightedSpectrum<ImageDim, IntegrationDim> weighted_spectrum(const ImageSetup<ImageDim, IntegrationDim>& setup,
+                                                               const SceneTruncation& cut) const {
+    detail::check_truncation(cut);
+    if (inside_ == outside_)  // a constant: its one term, with the weights' band
+      return detail::finite_weighted_spectrum<ImageDim, IntegrationDim>({{{}, {}, outside_}}, setup, cut);
+    double count = static_cast<double>(2 * cut.harmonics + 1);
+    for (int b = 0; b < IntegrationDim; ++b) count *= static_cast<double>(2 * cut.weight_band + 1);
+    if (count > 4294967296.0) detail::fail("a moving box's support of ", count, " terms is past 2^32");
+    WeightedSpectrum<ImageDim, IntegrationDim> out;
+    out.mass = out.left_out = std::numeric_limits<double>::infinity();
+    for (std::int64_t k = -cut.harmonics; k <= cut.harmonics; ++k) {
+      std::array<std::int64_t, std::size_t{IntegrationDim}> first{}, last{}, beta{};
+      for (int b = 0; b < IntegrationDim; ++b) {
+        const double centre = -static_cast<double>(k) * v_[static_cast<std::size_t>(b)];
+        first[static_cast<std::size_t>(b)] = static_cast<std::int64_t>(std::ceil(centre - static_cast<double>(cut.weight_band)));
+        last[static_cast<std::size_t>(b)] = static_cast<std::int64_t>(std::floor(centre + static_cast<double>(cut.weight_band)));
+      }
+      beta = first;
+      while (true) {
+        const std::complex<double> g = coefficient(setup.weights(), k, beta);
+        if (g != std::complex<double>{}) {
+          SceneFrequency<ImageDim, IntegrationDim> term{};
+          for (int a = 0; a < ImageDim; ++a) term.image[static_cast<std::size_t>(a)] = k * n_[static_cast<std::size_t>(a)];
+          term.integration = beta;
+          term.coefficient = g;
+          out.terms.push_back(term);
+        }
+        int b = 0;
+        for (; b < IntegrationDim; ++b) {
+          if (++beta[static_cast<std::size_t>(b)] <= last[static_cast<std::size_t>(b)]) break;
+          beta[static_cast<std::size_t>(b)] = first[static_cast<std::size_t>(b)];
+        }
+        if (b == IntegrationDim) break;
+      }
+    }
+    return out;
+  }
+
+  /// The true image I(x_j), eq. (21), in closed form (the file comment's box spline).
+  /// @param setup the pixels, filter and weights.
+  /// @pre the shears' condition κ ≤ 2^44 (throws freqmc::invalid_argument).
+  /// @return the P^p pixel values, j_0 fastest.
+  std::vector<double> true_image(const ImageSetup<ImageDim, IntegrationDim>& setup) const {
+    const std::int64_t P = setup.pixels();
+    double alpha[detail::kMaxUniforms] = {};
+    int m = 0;
+    const int copies = setup.filter().shape() == FilterShape::tent ? 2 : 1;
+    for (int a = 0; a < ImageDim; ++a)
+      for (int c = 0; c < copies; ++c)
+        if (n_[static_cast<std::size_t>(a)] != 0)
+          alpha[m++] = std::fabs(static_cast<double>(n_[static_cast<std::size_t>(a)])) / static_cast<double>(P);
+    for (int b = 0; b < IntegrationDim; ++b) {
+      const double v = std::fabs(v_[static_cast<std::size_t>(b)]);
+      if (v == 0.0) continue;
+      if (setup.weight(b).shape() == WeightShape::hat) {
+        alpha[m++] = 0.5 * v;
+        alpha[m++] = 0.5 * v;
+      } else {
+        alpha[m++] = v;
+      }
+    }
+    const detail::UniformSumBox box(alpha, m, a_);
+    if (!(box.condition() <= 17592186044416.0))  // 2^44: the rounding stays below 2^-53
+      detail::fail("a moving box's shears differ too much for its closed-form image (condition ", box.condition(),
+                   " past 2^44): the image's 1/P and the velocities must be within about 2^44/m! of each other");
+    // s_j = n·x_j − v·½ − c, with n·x_j mod 1 = (Σ n_a(2j_a + 1) mod 2P)/(2P): the pixel
+    // enters only through that integer, so at most 2P distinct values.
+    detail::DoubleDouble shift{-c_, 0.0};
+    for (int b = 0; b < IntegrationDim; ++b) shift = detail::dd_sum(shift, {-0.5 * v_[static_cast<std::size_t>(b)], 0.0});
+    const std::int64_t period = 2 * P;
+    std::vector<double> by_phase(ImageDim == 2 ? static_cast<std::size_t>(period) : 0,
+                                 std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> image(setup.pixel_count());
+    for (std::size_t index = 0; index < image.size(); ++index) {
+      const auto j = setup.pixel(index);
+      std::int64_t numerator = 0;
+      for (int a = 0; a < ImageDim; ++a)
+        numerator = (numerator + (n_[static_cast<std::size_t>(a)] % period) * (2 * j[static_cast<std::size_t>(a)] + 1)) % period;
+      if (numerator < 0) numerator += period;
+      double* cached = ImageDim == 2 ? &by_phase[static_cast<std::size_t>(numerator)] : nullptr;
+      double probability = cached != nullptr ? *cached : std::numeric_limits<double>::quiet_NaN();
+      if (std::isnan(probability)) {
+        const detail::DoubleDouble turn = detail::dd_quotient({static_cast<double>(numerator), 0.0}, static_cast<double>(period));
+        probability = box(detail::dd_sum(turn, shift));
+        if (cached != nullptr) *cached = probability;
+      }
+      image[index] = outside_ + (inside_ - outside_) * probability;
+    }
+    return image;
+  }
+
+ private:
+  std::array<std::int64_t, std::size_t{ImageDim}> n_;
+  double c_, a_;
+  std::array<double, std::size_t{IntegrationDim}> v_;
+  double inside_, outside_;
+};
+
+/// Motion blur: an edge (the box of half a period, with its return edge half a period on)
+/// moving along n over the shutter interval.
+/// @param direction n.
+/// @param position where the edge is along n at the shutter's opening.
+/// @param velocity how far it moves along n during the shutter interval.
+/// @return the scene over (x, t).
+template <int ImageDim>
+MovingBox<ImageDim, 1> moving_edge(std::array<std::int64_t, std::size_t{ImageDim}> direction, double position,
+                                   double velocity) {
+  return MovingBox<ImageDim, 1>(direction, position, 0.5, {velocity});
+}
+
+/// Motion blur: a bright box of a width moving along n over the shutter interval.
+/// @param direction n.
+/// @param position where the box starts along n at the shutter's opening.
+/// @param width its width along n, in (0, 1).
+/// @param velocity how far it moves along n during the shutter interval.
+/// @return the scene over (x, t).
+template <int ImageDim>
+MovingBox<ImageDim, 1> moving_box(std::array<std::int64_t, std::size_t{ImageDim}> direction, double position,
+                                  double width, double velocity) {
+  return MovingBox<ImageDim, 1>(direction, position, width, {velocity});
+}
+
+/// A soft shadow: a strip occluder of a width between a lit receiver and a linear light
+/// source. The light's point t ∈ [0, 1) casts the strip's shadow displaced by
+/// penumbra·(t − ½) along n, so the shadow (0) is a moving box over the light's
+/// parameter, lit (1) around it.
+/// @param direction n.
+/// @param position where the shadow of the light's centre starts along n.
+/// @param width the shadow's width along n, in (0, 1).
+/// @param penumbra how far the shadow moves along n from one end of the light to the other.
+/// @return the scene over (x, light).
+template <int ImageDim>
+MovingBox<ImageDim, 1> soft_shadow(std::array<std::int64_t, std::size_t{ImageDim}> direction, double position,
+                                   double width, double penumbra) {
+  return MovingBox<ImageDim, 1>(direction, position - 0.5 * penumbra, width, {penumbra}, 0.0, 1.0);
+}
+
+/// Defocus: an edge seen through a square lens, each lens point u ∈ [0, 1)^p moving the
+/// edge's image by blur·(u − ½), so the velocity along lens axis b is blur·n_b.
+/// @param direction n.
+/// @param position where the edge is along n through the lens's centre.
+/// @param blur the circle of confusion's side, in image widths.
+/// @return the scene over (x, lens).
+template <int ImageDim>
+MovingBox<ImageDim, ImageDim> defocused_edge(std::array<std::int64_t, std::size_t{ImageDim}> direction,
+                                             double position, double blur) {
+  std::array<double, std::size_t{ImageDim}> v{};
+  double centre = 0.0;
+  for (int b = 0; b < ImageDim; ++b) {
+    v[static_cast<std::size_t>(b)] = blur * static_cast<double>(direction[static_cast<std::size_t>(b)]);
+    centre += 0.5 * v[static_cast<std::size_t>(b)];
+  }
+  return MovingBox<ImageDim, ImageDim>(direction, position - centre, 0.5, v);
+}
+
+}  // namespace freqmc

@@ -1,0 +1,387 @@
+// SPDX-License-Identifier: MIT
+// The scenes of Durand (2011) §3 with edges (image/moving_box.hpp) and their algebra
+// (image/scene_algebra.hpp): the spectrum against quadrature, the closed-form true image
+// against its Fourier series, the shear of the spectrum, the factories against the
+// penumbra's ramp, the image error's identity on an edge, and bad input.
+#include <catch2/catch.hpp>
+
+#include <freqmc/core/gauss_legendre.hpp>
+#include <freqmc/core/random.hpp>
+#include <freqmc/image/image_pattern.hpp>
+#include <freqmc/image/image_spectrum.hpp>
+#include <freqmc/image/moving_box.hpp>
+#include <freqmc/image/moving_texture.hpp>
+#include <freqmc/image/prediction.hpp>
+#include <freqmc/image/render.hpp>
+#include <freqmc/image/scene_algebra.hpp>
+#include <freqmc/samplers/poisson.hpp>
+#include <freqmc/samplers/sobol.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <vector>
+
+using namespace freqmc;
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kPi = 3.14159265358979323846;
+
+// ∫_0^1 [frac(n x − s) < a] e^{−2πimx} dx by the intervals of the set, in closed form:
+// for n > 0 the set over [s/n, s/n + 1) is ∪_j [(j + s)/n, (j + s + a)/n); for n < 0,
+// frac(−u) < a is frac(u) ∈ [1 − a, 1) up to a null set, with u = |n| x + s.
+std::complex<double> stripe_integral(std::int64_t n, double s, double a, std::int64_t m) {
+  const double nn = static_cast<double>(std::abs(n));
+  const double start = n > 0 ? s : 1.0 - a - s;
+  std::complex<double> sum = 0.0;
+  for (std::int64_t j = 0; j < std::abs(n); ++j) {
+    const double x0 = (static_cast<double>(j) + start) / nn, x1 = x0 + a / nn;
+    if (m == 0) {
+      sum += x1 - x0;
+    } else {
+      const double w = 2 * kPi * static_cast<double>(m);
+      sum += (std::polar(1.0, -w * x0) - std::polar(1.0, -w * x1)) / std::complex<double>(0.0, w);
+    }
+  }
+  return sum;
+}
+
+// ĝ(m, β) of a 1-D box moving over one integration axis by Gauss–Legendre in t (the
+// x-integral above is entire in t; the hat is split at its kink): 200 nodes per piece
+// integrate its ≤ 60 cycles to rounding, 400 ε·max|integrand|.
+std::complex<double> quadrature_coefficient(std::int64_t n, double c, double a, double v, WeightShape shape,
+                                            std::int64_t m, std::int64_t beta) {
+  const auto rule = detail::gauss_legendre_rule(200);
+  const IntegrationWeight w(shape);
+  std::complex<double> sum = 0.0;
+  for (int piece = 0; piece < 2; ++piece)
+    for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
+      const double t = 0.5 * (piece + rule.nodes[i]);
+      const double weight = 0.5 * rule.weights[i] * w(t);
+      sum += weight * stripe_integral(n, v * t + c, a, m) * std::polar(1.0, -2 * kPi * static_cast<double>(beta) * t);
+    }
+  return sum;
+}
+
+// The bounds of the series below: |ĝ_k| ≤ |Δ|/(π|k|), and per factor the window's
+// decay, uniform/box min(1, 1/(π|ν|)), hat min(1, 4/(π²ν²)), tent min(1, 1/(πν)²).
+double decay(double nu, int power, double constant) {
+  const double a = std::fabs(nu);
+  return a == 0 ? 1.0 : std::min(1.0, constant / std::pow(kPi * a, power));
+}
+
+// The true image of a moving box by its Fourier series,
+//   I(x_j) = Σ_k ĝ(kn, 0) ℓ̂(kn) e^{2πi k n·x_j},
+// (scene.hpp's finite image with ĝ at β = 0 in place of f̂ ŵ), |k| ≤ K, and a bound on
+// what it leaves out and on its rounding.
+template <int p, int q>
+struct Series {
+  std::vector<double> image;
+  double bound = 0;
+};
+template <int p, int q>
+Series<p, q> series_image(const MovingBox<p, q>& f, const ImageSetup<p, q>& setup, std::int64_t K, double contrast,
+                          std::size_t stride) {
+  const std::int64_t P = setup.pixels();
+  const auto& n = f.direction();
+  const auto& v = f.velocity();
+  auto term_bound = [&](std::int64_t k) {
+    const double kd = static_cast<double>(k);
+    double b = std::fabs(contrast) / (kPi * std::fabs(kd));
+    for (int a = 0; a < p; ++a) {
+      const double nu = kd * static_cast<double>(n[static_cast<std::size_t>(a)]) / static_cast<double>(P);
+      b *= setup.filter().shape() == FilterShape::tent ? decay(nu, 2, 1.0) : decay(nu, 1, 1.0);
+    }
+    for (int c = 0; c < q; ++c) {
+      const double nu = kd * v[static_cast<std::size_t>(c)];
+      b *= setup.weight(c).shape() == WeightShape::hat ? decay(0.5 * nu, 2, 1.0) : decay(nu, 1, 1.0);
+    }
+    return b;
+  };
+  // The decay exponent γ of term_bound far out: 1 + one per box/uniform factor, two per
+  // tent/hat factor with a nonzero shear.
+  double gamma = 1;
+  for (int a = 0; a < p; ++a)
+    if (n[static_cast<std::size_t>(a)] != 0) gamma += setup.filter().shape() == FilterShape::tent ? 2 : 1;
+  for (int c = 0; c < q; ++c)
+    if (v[static_cast<std::size_t>(c)] != 0) gamma += setup.weight(c).shape() == WeightShape::hat ? 2 : 1;
+  double tail = 0;
+  const std::int64_t far = 64 * K;
+  for (std::int64_t k = K + 1; k <= far; ++k) tail += 2 * term_bound(k);
+  tail += 2 * term_bound(far) * static_cast<double>(far) / (gamma - 1);
+  std::vector<std::complex<double>> g(static_cast<std::size_t>(2 * K + 1));
+  std::vector<double> window(g.size());
+  double mass = 0;
+  for (std::int64_t k = -K; k <= K; ++k) {
+    g[static_cast<std::size_t>(k + K)] = f.coefficient(setup.weights(), k, {});
+    std::array<std::int64_t, std::size_t{p}> m{};
+    for (int a = 0; a < p; ++a) m[static_cast<std::size_t>(a)] = k * n[static_cast<std::size_t>(a)];
+    window[static_cast<std::size_t>(k + K)] = setup.filter_spectrum(m);
+    double vmax = 1;
+    for (double x : v) vmax = std::max(vmax, std::fabs(x));
+    // The coefficient's rounding grows with the phases' size, |k|·max(|v|, 1) turns.
+    mass += std::abs(g[static_cast<std::size_t>(k + K)] * window[static_cast<std::size_t>(k + K)]) *
+            (1.0 + static_cast<double>(std::abs(k)) * vmax);
+  }
+  Series<p, q> out;
+  out.bound = tail + 64 * kEps * mass;
+  out.image.assign(setup.pixel_count(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t index = 0; index < out.image.size(); index += stride) {
+    const auto j = setup.pixel(index);
+    CompensatedSum sum;
+    for (std::int64_t k = -K; k <= K; ++k) {
+      std::array<std::int64_t, std::size_t{p}> m{};
+      for (int a = 0; a < p; ++a) m[static_cast<std::size_t>(a)] = k * n[static_cast<std::size_t>(a)];
+      double s = 0, c = 0;
+      detail::sincos_turn(detail::pixel_turn<p>(m, j, P), s, c);
+      const auto t = g[static_cast<std::size_t>(k + K)] * window[static_cast<std::size_t>(k + K)];
+      sum.add(t.real() * c - t.imag() * s);
+    }
+    out.image[index] = sum.value();
+  }
+  return out;
+}
+
+template <int p, int q>
+void require_true_image_is_its_series(const MovingBox<p, q>& f, const ImageSetup<p, q>& setup, std::int64_t K,
+                                      double contrast, std::size_t stride = 1, double structure = 1e-3) {
+  const auto closed = f.true_image(setup);
+  const auto series = series_image(f, setup, K, contrast, stride);
+  // The closed form's own rounding: κ(m + 2)·2^-100 ≤ 2^-53 (moving_box.hpp) and the last
+  // roundings, a few ε.
+  const double tolerance = series.bound + 8 * kEps;
+  INFO("series bound " << series.bound);
+  REQUIRE(series.bound < 1e-8);
+  double spread = 0;
+  for (std::size_t j = 0; j < closed.size(); j += stride) {
+    INFO("pixel " << j << ": closed form " << closed[j] << ", series " << series.image[j]);
+    CHECK(std::abs(closed[j] - series.image[j]) <= tolerance);
+    spread = std::max(spread, std::abs(closed[j] - closed[0]));
+  }
+  CHECK(spread > structure);  // an image with structure, not a constant
+}
+
+// Rendered and predicted: the predicted spectrum nears the measured one, the gap shrinks by 4 or more from the
+// coarse support to the fine one, and ends below a tenth of the largest |Ê|.
+struct Support {
+  std::int64_t replicas;
+  SceneTruncation cut;
+};
+template <class Scene, class Pattern, int p, int q>
+void require_converges(const Scene& f, const Pattern& pattern, const ImageSetup<p, q>& setup, Support small,
+                       Support large) {
+  const auto measured = image_spectrum<p>(error_image(f, pattern, setup), setup.pixels());
+  const auto coarse = predicted_error_spectrum(f, pattern, setup, small.replicas, small.cut);
+  const auto fine = predicted_error_spectrum(f, pattern, setup, large.replicas, large.cut);
+  CHECK_FALSE(fine.truncation_bound.has_value());
+  auto gap = [&](const ImageErrorPrediction<p>& predicted) {
+    double g = 0;
+    for (std::size_t w = 0; w < measured.values.size(); ++w)
+      g = std::max(g, std::abs(measured.values[w] - predicted.spectrum.values[w]));
+    return g;
+  };
+  double largest = 0;
+  for (const auto& v : measured.values) largest = std::max(largest, std::abs(v));
+  INFO("largest |Ê| " << largest << ", gap coarse " << gap(coarse) << ", fine " << gap(fine));
+  CHECK(gap(fine) < 0.25 * gap(coarse));
+  CHECK(gap(fine) < 0.1 * largest);
+}
+
+}  // namespace
+
+TEST_CASE("moving box: its spectrum is the quadrature of the scene times the weight", "[image][scenes]") {
+  struct Case {
+    std::int64_t n;
+    double c, a, v;
+    WeightShape shape;
+  };
+  const Case cases[] = {{3, 0.1, 0.3, 0.37, WeightShape::uniform},
+                        {3, 0.1, 0.3, 0.37, WeightShape::hat},
+                        {-2, 0.77, 0.5, -1.6, WeightShape::uniform},
+                        {1, 0.4, 0.65, 4.0, WeightShape::hat}};  // an integer velocity: periodic in t
+  for (const Case& s : cases) {
+    const MovingBox<1, 1> f({s.n}, s.c, s.a, {s.v}, 1.0, 0.0);
+    for (std::int64_t k = -4; k <= 4; ++k)
+      for (std::int64_t beta = -6; beta <= 6; ++beta) {
+        const auto quadrature = quadrature_coefficient(s.n, s.c, s.a, s.v, s.shape, k * s.n, beta);
+        const auto closed = f.coefficient({IntegrationWeight(s.shape)}, k, {beta});
+        INFO("n " << s.n << ", v " << s.v << ", k " << k << ", β " << beta << ": closed " << closed << ", quadrature "
+                  << quadrature);
+        CHECK(std::abs(closed - quadrature) <= 1e-12);
+        if (s.shape == WeightShape::uniform) CHECK(std::abs(f.spectrum({k * s.n}, {beta}) - closed) <= 4 * kEps);
+      }
+    // Off the multiples of n the scene has no energy (n·x alone enters it).
+    if (std::abs(s.n) > 1) {
+      CHECK(std::abs(quadrature_coefficient(s.n, s.c, s.a, s.v, s.shape, 1, 0)) <= 1e-12);
+      CHECK(f.spectrum({1}, {0}) == std::complex<double>{});
+    }
+  }
+}
+
+TEST_CASE("moving box: the energy lies on the sheared line β = −k·v, windowed by the shutter", "[image][scenes]") {
+  // For the uniform shutter Σ_β |f̂(kn, β)|² = |ĝ_k|² (Parseval in t: |e^{−2πikvt}| = 1), and
+  // the part with |β + kv| > R is Σ sinc²(π(kv + β)) over those β, at most
+  // 2Σ_{j ≥ 0} 1/(π(R + j))² ≤ 2/(π²(R − 1)).
+  const MovingBox<2, 1> f({1, 2}, 0.2, 0.37, {2.7});
+  const std::int64_t R = 8;
+  for (std::int64_t k = 1; k <= 5; ++k) {
+    const double gk = std::abs(std::sin(kPi * static_cast<double>(k) * 0.37)) / (kPi * static_cast<double>(k));
+    double near = 0, all = 0;
+    for (std::int64_t beta = -4000; beta <= 4000; ++beta) {
+      const double e = std::norm(f.spectrum({k, 2 * k}, {beta}));
+      all += e;
+      if (std::fabs(static_cast<double>(beta) + static_cast<double>(k) * 2.7) <= static_cast<double>(R)) near += e;
+    }
+    INFO("k " << k << ": energy near the line " << near << ", all " << all << ", |ĝ_k|² " << gk * gk);
+    // The sum to ±4000 misses at most 2/(π²·(4000 − 5·2.7 − 1))·|ĝ_k|² of it.
+    CHECK(std::abs(all - gk * gk) <= (2 / (kPi * kPi * 3980) + 1e-12) * gk * gk);
+    CHECK(all - near <= 2 / (kPi * kPi * (R - 1)) * gk * gk);
+    CHECK(all - near > 0);
+  }
+}
+
+TEST_CASE("moving box: the closed-form true image is its Fourier series", "[image][scenes]") {
+  SECTION("a scanline, box filter, box shutter") {
+    const MovingBox<1, 1> f({3}, 0.1, 0.3, {0.37}, 0.8, 0.2);
+    require_true_image_is_its_series(f, ImageSetup<1, 1>(16, PixelFilter::box(), {IntegrationWeight::uniform()}),
+                                     1 << 17, 0.6);
+  }
+  SECTION("a scanline, tent filter, hat shutter, a negative direction") {
+    const MovingBox<1, 1> f({-5}, 0.6, 0.45, {1.3});
+    require_true_image_is_its_series(f, ImageSetup<1, 1>(24, PixelFilter::tent(), {IntegrationWeight::hat()}), 4096,
+                                     1.0);
+  }
+  SECTION("hard: a velocity of 10^-7 (a nearly still edge; the condition κ ≈ 10^5)") {
+    const MovingBox<1, 1> f({2}, 0.05, 0.5, {1e-7});
+    require_true_image_is_its_series(f, ImageSetup<1, 1>(16, PixelFilter::tent(), {IntegrationWeight::uniform()}),
+                                     1 << 16, 1.0);
+  }
+  SECTION("hard: a fast edge crossing the image 23.6 times during the shutter") {
+    const MovingBox<1, 1> f({1}, 0.3, 0.5, {23.6});
+    // Blurred over 23.6 periods the image is nearly flat: its structure is 2·10^-4.
+    require_true_image_is_its_series(f, ImageSetup<1, 1>(32, PixelFilter::tent(), {IntegrationWeight::hat()}), 4096,
+                                     1.0, 1, 1e-4);
+  }
+  SECTION("hard: 4096 pixels, every 61st checked") {
+    const MovingBox<1, 1> f({7}, 0.3, 0.2, {0.9});
+    require_true_image_is_its_series(f, ImageSetup<1, 1>(4096, PixelFilter::tent(), {IntegrationWeight::hat()}),
+                                     1 << 14, 1.0, 61);
+  }
+  SECTION("an image × time, tent filter, hat shutter") {
+    const MovingBox<2, 1> f({1, 2}, 0.2, 0.4, {0.7});
+    require_true_image_is_its_series(f, ImageSetup<2, 1>(32, PixelFilter::tent(), {IntegrationWeight::hat()}), 2048,
+                                     1.0);
+  }
+  SECTION("an image × lens (defocus), box filter, uniform aperture") {
+    const auto f = defocused_edge<2>({2, -1}, 0.3, 0.08);
+    require_true_image_is_its_series(
+        f, ImageSetup<2, 2>(16, PixelFilter::box(), {IntegrationWeight::uniform(), IntegrationWeight::uniform()}),
+        1 << 14, 1.0);
+  }
+  SECTION("an image × time × lens, ten uniform components (1024 corners)") {
+    const MovingBox<2, 3> f({1, 1}, 0.1, 0.5, {0.6, 0.05, -0.05});
+    require_true_image_is_its_series(
+        f,
+        ImageSetup<2, 3>(16, PixelFilter::tent(),
+                         {IntegrationWeight::hat(), IntegrationWeight::hat(), IntegrationWeight::hat()}),
+        512, 1.0);
+  }
+}
+
+TEST_CASE("moving box: the factories' penumbra is a linear ramp of the stated width", "[image][scenes]") {
+  // Through a fine box filter the image of a linear function is its value at the pixel's
+  // centre; in the penumbra (and the motion-blurred edge's ramp) the light that reaches
+  // x, or the time x is covered, is linear in x over the stated width.
+  const std::int64_t P = 1024;
+  const ImageSetup<1, 1> setup(P, PixelFilter::box(), {IntegrationWeight::uniform()});
+  auto x = [&](std::size_t j) { return (static_cast<double>(j) + 0.5) / static_cast<double>(P); };
+  auto check_ramp = [&](const std::vector<double>& image, double start, double width, double from, double to) {
+    int inside = 0;
+    for (std::size_t j = 0; j < image.size(); ++j) {
+      const double h = 0.5 / static_cast<double>(P);
+      if (x(j) - h <= start || x(j) + h >= start + width) continue;
+      ++inside;
+      const double expected = from + (to - from) * (x(j) - start) / width;
+      INFO("pixel " << j << " at " << x(j));
+      CHECK(std::abs(image[j] - expected) <= 16 * kEps);
+    }
+    CHECK(inside > 50);
+  };
+  // The shadow of the light's centre starts at 0.4: lit (1) before 0.4 − 0.05, dark after 0.45.
+  check_ramp(soft_shadow<1>({1}, 0.4, 0.3, 0.1).true_image(setup), 0.35, 0.1, 1.0, 0.0);
+  // The edge at 0.2 when the shutter opens, at 0.28 when it closes: covered for a fraction
+  // (0.28 − x)/0.08 of the shutter interval... the box [position + vt, … + ½) covers x for
+  // t ≤ (x − 0.2)/0.08, so the image rises from 0 to 1 across [0.2, 0.28].
+  check_ramp(moving_edge<1>({1}, 0.2, 0.08).true_image(setup), 0.2, 0.08, 0.0, 1.0);
+  // Through a lens of circle of confusion 0.06 the edge at 0.5 is a ramp over [0.47, 0.53].
+  const ImageSetup<1, 1> lens(P, PixelFilter::box(), {IntegrationWeight::uniform()});
+  check_ramp(defocused_edge<1>({1}, 0.5, 0.06).true_image(lens), 0.47, 0.06, 0.0, 1.0);
+}
+
+TEST_CASE("scene algebra: a product's spectrum is the scene, a sum's image the sum", "[image][scenes]") {
+  const MovingTexture<2, 1> a(0.5, {{{1, 0}, {1}, 0.3, 0.4}, {{0, 2}, {-1}, 0.2, -0.3}});
+  const MovingTexture<2, 1> b(1.0, {{{1, 1}, {0}, 0.5, 1.0}});
+  const auto product = scene_product(a, b);
+  // Σ f̂ e^{2πi k·y} reproduces a(y)·b(y) at random points (the terms merged: 4·2 → 15).
+  const auto terms = product.spectrum_terms();
+  CHECK(terms.size() == 15);
+  RandomSequence rng(RandomStream(5, 0));
+  for (int i = 0; i < 50; ++i) {
+    const Point<3> y(rng.uniform(), rng.uniform(), rng.uniform());
+    std::complex<double> series = 0;
+    for (const auto& t : terms)
+      series += t.coefficient * std::polar(1.0, 2 * kPi * (static_cast<double>(t.image[0]) * y[0] +
+                                                            static_cast<double>(t.image[1]) * y[1] +
+                                                            static_cast<double>(t.integration[0]) * y[2]));
+    CHECK(std::abs(series - a(y) * b(y)) <= 1e-14);
+  }
+  // A sum of an edge and a texture: its image is the edge's closed form plus the
+  // texture's series, and its value the sum.
+  const MovingBox<2, 1> edge({1, 2}, 0.2, 0.4, {0.7});
+  const auto sum = scene_sum(edge, a);
+  const ImageSetup<2, 1> setup(8, PixelFilter::tent(), {IntegrationWeight::hat()});
+  const auto image = sum.true_image(setup);
+  const auto e = edge.true_image(setup), t = a.true_image(setup);
+  for (std::size_t j = 0; j < image.size(); ++j) CHECK(image[j] == e[j] + t[j]);
+  const Point<3> y(0.3, 0.6, 0.1);
+  CHECK(sum(y) == edge(y) + a(y));
+  const auto spectrum = sum.weighted_spectrum(setup, {8, 4});
+  CHECK(std::isinf(spectrum.mass));  // the edge's Σ|ĝ| diverges: no bound
+}
+
+TEST_CASE("image error: the identity on a moving edge, converging as the support grows", "[image][identity][scenes]") {
+  // An edge's ĝ is not absolutely summable: there is no truncation bound, but the
+  // predicted spectrum converges to the rendered one as the harmonics H, the window R
+  // and the replicas S grow.
+  SECTION("a scanline × time") {
+    const ImageSetup<1, 1> setup(8, PixelFilter::tent(), {IntegrationWeight::hat()});
+    require_converges(moving_edge<1>({2}, 0.13, 0.45), image_pattern<1, 1>(samplers::SobolSampler(2), 8, 4), setup,
+                      {2, {16, 4}}, {16, {512, 32}});
+  }
+  SECTION("an image × time, an edge plus a texture") {
+    const auto f = scene_sum(moving_edge<2>({1, 1}, 0.3, 0.6),
+                             MovingTexture<2, 1>(0.0, {{{3, -1}, {1}, 0.3, 0.5}}));
+    const ImageSetup<2, 1> setup(6, PixelFilter::tent(), {IntegrationWeight::hat()});
+    require_converges(f, image_pattern<2, 1>(samplers::PoissonSampler(4), 6, 2), setup, {1, {8, 2}}, {4, {160, 12}});
+  }
+}
+
+TEST_CASE("moving box: bad input is refused with a clear error", "[image][scenes][errors]") {
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_WITH((MovingBox<2, 1>({0, 0}, 0.0, 0.5, {1.0})), Contains("direction n ≠ 0"));
+  CHECK_THROWS_WITH((MovingBox<1, 1>({1}, 0.0, 0.0, {1.0})), Contains("width 0 must lie in (0, 1)"));
+  CHECK_THROWS_WITH((MovingBox<1, 1>({1}, 0.0, 1.0, {1.0})), Contains("must lie in (0, 1)"));
+  CHECK_THROWS_WITH((MovingBox<1, 1>({1}, 0.0, 0.5, {std::nan("")})), Contains("velocity"));
+  CHECK_THROWS_WITH((MovingBox<1, 1>({1}, std::nan(""), 0.5, {1.0})), Contains("offset"));
+  CHECK_THROWS_WITH((MovingBox<1, 1>({std::int64_t{1} << 21}, 0.0, 0.5, {1.0})), Contains("past ±2^20"));
+  const MovingBox<1, 1> f({1}, 0.0, 0.5, {1e-30});
+  CHECK_THROWS_WITH(f.true_image(ImageSetup<1, 1>(64, PixelFilter::tent())), Contains("shears differ too much"));
+  const ImageSetup<1, 1> setup(8, PixelFilter::tent());
+  CHECK_THROWS_WITH(f.weighted_spectrum(setup, {-1, 0}), Contains("H = -1"));
+  const MovingBox<2, 3> g({1, 1}, 0.0, 0.5, {1.0, 1.0, 1.0});
+  CHECK_THROWS_WITH(g.weighted_spectrum(ImageSetup<2, 3>(8, PixelFilter::tent()), {1 << 20, 100}),
+                    Contains("past 2^32"));
+}
