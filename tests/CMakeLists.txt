@@ -23,7 +23,7 @@ set(FREQMC_TESTS
   test_image_scenes)
 # The FFT-based parts, when FFTW3 was found.
 if(TARGET freqmc::fftw)
-  list(APPEND FREQMC_TESTS test_fftw test_spectrum_fast test_power_variance test_convergence)
+  list(APPEND FREQMC_TESTS test_fftw test_spectrum_fast test_power_variance test_convergence test_image_analysis)
   # Regenerates include/freqmc/spectrum/kernel_table.hpp (16 s; not part of the suite):
   #   cmake --build build --target kernel_error_table && build/tests/kernel_error_table > …
   add_executable(kernel_error_table EXCLUDE_FROM_ALL tools/kernel_error_table.cpp)
@@ -33,7 +33,7 @@ endif()
 foreach(name IN LISTS FREQMC_TESTS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE freqmc::freqmc freqmc_project_options Catch2::Catch2WithMain)
-  if(name MATCHES "^test_(fftw|spectrum_fast|power_variance|convergence)$")
+  if(name MATCHES "^test_(fftw|spectrum_fast|power_variance|convergence|image_analysis)$")
     target_link_libraries(${name} PRIVATE freqmc::fftw)
   endif()
   # One ctest test per TEST_CASE. A name that the Catch command line would split

@@ -11,12 +11,18 @@
 //   image/scene_algebra.hpp   sums and products of scenes
 //   image/image_pattern.hpp   a per-pixel sampler's draws over the image as one pattern
 //   image/render.hpp          the estimated, true and error images (eqs. 21, 22)
-//   image/image_spectrum.hpp  an image's spectrum across pixels
+//   image/image_spectrum.hpp  an image's spectrum across pixels (its FFT, in freqmc/fft.hpp:
+//                             image/fast_image_spectrum.hpp)
+//   image/error_analysis.hpp  what an error image's spectrum says: radial power,
+//                             anisotropy, low-frequency energy, neighbour correlation
+//   image/float_image.hpp     float images (PFM) from and to files
 //   image/support_spectrum.hpp the pattern's spectrum on a scene's support, as one GEMM
 //   image/prediction.hpp      the error image's spectrum from Ŝ and f̂ (eq. 23), Parseval
 #pragma once
 
+#include "freqmc/image/error_analysis.hpp"
 #include "freqmc/image/filter.hpp"
+#include "freqmc/image/float_image.hpp"
 #include "freqmc/image/image_pattern.hpp"
 #include "freqmc/image/image_setup.hpp"
 #include "freqmc/image/image_spectrum.hpp"

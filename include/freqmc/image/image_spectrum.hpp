@@ -68,6 +68,18 @@ inline std::vector<std::complex<double>> pixel_roots(std::int64_t P) {
   return roots;
 }
 
+/// Refuses an image that is not P^p finite values; returns P^p.
+template <int ImageDim>
+std::size_t check_image(const std::vector<double>& image, std::int64_t pixels) {
+  check_pixels<ImageDim>(pixels);
+  const auto P = static_cast<std::size_t>(pixels);
+  const std::size_t count = ImageDim == 1 ? P : P * P;
+  if (image.size() != count) fail("an image of ", pixels, " pixels per axis has ", count, " values, not ", image.size());
+  for (std::size_t j = 0; j < count; ++j)
+    if (!std::isfinite(image[j])) fail("pixel ", j, " of the image is ", image[j], ", not finite");
+  return count;
+}
+
 }  // namespace detail
 
 /// The spectrum across pixels of an image of P^p pixels (j_0 fastest).
@@ -79,13 +91,8 @@ inline std::vector<std::complex<double>> pixel_roots(std::int64_t P) {
 template <int ImageDim>
 ImageSpectrum<ImageDim> image_spectrum(const std::vector<double>& image, std::int64_t pixels) {
   static_assert(ImageDim == 1 || ImageDim == 2, "freqmc: an image has 1 or 2 axes");
-  detail::check_pixels<ImageDim>(pixels);
+  const std::size_t count = detail::check_image<ImageDim>(image, pixels);
   const auto P = static_cast<std::size_t>(pixels);
-  const std::size_t count = ImageDim == 1 ? P : P * P;
-  if (image.size() != count)
-    detail::fail("an image of ", pixels, " pixels per axis has ", count, " values, not ", image.size());
-  for (std::size_t j = 0; j < count; ++j)
-    if (!std::isfinite(image[j])) detail::fail("pixel ", j, " of the image is ", image[j], ", not finite");
   const auto roots = detail::pixel_roots(pixels);
   const std::size_t period = 2 * P;
   // One axis: out[ω] = Σ_j in[j·stride] e^{−2πi ω(2j + 1)/(2P)}, compensated.
