@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+// Structured error (Durand 2011 §3): the same scene rendered with every decorrelation of
+// a per-pixel sampler and with one joint pattern over image × time. Reusing one sequence
+// in every pixel puts the error into a few spatial frequencies; independent scrambles or
+// shifts make it white; z-order and a joint pattern make it blue.
+#include <catch2/catch.hpp>
+
+#include <freqmc/image/error_analysis.hpp>
+#include <freqmc/image/image_pattern.hpp>
+#include <freqmc/image/image_spectrum.hpp>
+#include <freqmc/image/moving_box.hpp>
+#include <freqmc/image/moving_texture.hpp>
+#include <freqmc/image/render.hpp>
+#include <freqmc/image/scene_algebra.hpp>
+#include <freqmc/patterns/sobol.hpp>
+#include <freqmc/samplers/sobol.hpp>
+#include <freqmc/samplers/zorder.hpp>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
+#include <vector>
+
+using namespace freqmc;
+
+namespace {
+
+constexpr std::int64_t P = 64;
+constexpr std::uint32_t N = 4;
+constexpr int kSeeds = 16;
+
+// A motion-blurred edge of direction n = (1, 2) and two moving waves.
+auto scene() {
+  return scene_sum(moving_edge<2>({1, 2}, 0.3, 0.4),
+                   MovingTexture<2, 1>(0.0, {{{5, 3}, {2}, 0.3, 0.5}, {{-7, 11}, {-3}, 0.2, 1.0}}));
+}
+
+ErrorImageAnalysis<2> analyse(const SamplingPattern<3>& pattern) {
+  const ImageSetup<2, 1> setup(P, PixelFilter::box(), {IntegrationWeight::uniform()});
+  return analyze_error_image<2>(error_image(scene(), pattern, setup), P);
+}
+
+// The frequencies mod P that a shared sequence can put error at: the edge's k·n and the
+// waves' ±n_w (see the test).
+std::set<std::pair<std::int64_t, std::int64_t>> shared_support() {
+  std::set<std::pair<std::int64_t, std::int64_t>> s;
+  auto add = [&](std::int64_t a, std::int64_t b) { s.insert({((a % P) + P) % P, ((b % P) + P) % P}); };
+  for (std::int64_t k = 0; k < P; ++k) add(k, 2 * k);
+  for (int sign : {1, -1}) {
+    add(sign * 5, sign * 3);
+    add(sign * -7, sign * 11);
+  }
+  return s;
+}
+
+// D = low/share − total for each seed: under a flat expected spectrum E D = 0 exactly
+// (E low = share·E total); `factor` < 1 tests E low < factor·share·E total instead.
+struct LowFrequencyTest {
+  double mean = 0, standard_error = 0, measured_factor = 0;
+};
+template <class MakePattern>
+LowFrequencyTest low_frequency_test(MakePattern make, double factor) {
+  constexpr double cutoff = P / 8.0;
+  std::vector<double> d;
+  double low_sum = 0, total_sum = 0, share = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const auto a = analyse(make(static_cast<std::uint64_t>(seed)));
+    std::size_t M = 0;
+    for (std::size_t i = 0; i < a.power.size(); ++i) M += a.radius(i) <= cutoff ? 1 : 0;
+    share = static_cast<double>(M) / static_cast<double>(a.power.size());
+    const double low = a.low_frequency_fraction(cutoff) * a.energy;
+    d.push_back(low / share - factor * a.energy);
+    low_sum += low;
+    total_sum += a.energy;
+  }
+  LowFrequencyTest t;
+  for (double v : d) t.mean += v / kSeeds;
+  double var = 0;
+  for (double v : d) var += (v - t.mean) * (v - t.mean) / (kSeeds - 1);
+  t.standard_error = std::sqrt(var / kSeeds);
+  t.measured_factor = low_sum / (share * total_sum);
+  return t;
+}
+
+// Student's t with 15 degrees of freedom: 4.073 two-sided at α = 10^-3, 3.733 one-sided.
+constexpr double kTwoSided = 4.073, kOneSided = 3.733;
+
+}  // namespace
+
+TEST_CASE("structured error: a shared sequence puts all the error at the scene's frequencies", "[image][structure]") {
+  // With the same samples (u_i, t_i) in every pixel, e_j = φ(x_j) for one function φ:
+  // the edge's part depends on x only through n·x, so it is φ_e(n·x_j) and its DFT on the
+  // pixel grid lives at ω ≡ k·n (mod P); each wave's part is a multiple of e^{±2πi n_w·x_j}.
+  // Outside those 68 of the 4096 frequencies the energy is rounding: by Parseval at most
+  // the square of the pixels' rounding, (N + 64)ε·(max|f| + 1) each (render.hpp's sums of
+  // N terms, the box spline's and the texture's ≤ 8ε), so (72ε·2.5)².
+  const auto support = shared_support();
+  REQUIRE(support.size() == 68);
+  const double rounding = 72 * std::numeric_limits<double>::epsilon() * 2.5;
+  for (int seed = 1; seed <= 4; ++seed) {
+    const auto shared =
+        analyse(image_pattern<2, 1>(samplers::SobolSampler(static_cast<std::uint64_t>(seed), samplers::Decorrelation::shared), P, N));
+    const auto scrambled = analyse(image_pattern<2, 1>(
+        samplers::SobolSampler(static_cast<std::uint64_t>(seed), samplers::Decorrelation::scramble), P, N));
+    double outside = 0, scrambled_inside = 0;
+    for (std::size_t i = 0; i < shared.power.size(); ++i) {
+      const bool in = support.count({static_cast<std::int64_t>(i) % P, static_cast<std::int64_t>(i) / P}) != 0;
+      if (!in) outside += shared.power[i];
+      if (in) scrambled_inside += scrambled.power[i];
+    }
+    INFO("seed " << seed << ": shared energy " << shared.energy << ", outside its support " << outside
+                 << "; scrambled: share of the support " << scrambled_inside / scrambled.energy);
+    CHECK(shared.energy > 1e-3);
+    CHECK(outside <= rounding * rounding);
+    // Scrambling spreads the same error over every frequency: those 68 hold about their
+    // share, 1.7%, of it (5% allows for the chance of a few strong ones).
+    CHECK(scrambled_inside / scrambled.energy < 0.05);
+  }
+}
+
+TEST_CASE("structured error: per-pixel scrambles and shifts make the error white", "[image][structure]") {
+  // Pixels decorrelated independently have independent, zero-mean errors (each pixel's
+  // randomization is unbiased), so E|Ê(ω)|² = P^-4 Σ_j E e_j² at every ω: flat, and
+  // E D = 0 for D = low/share − total. Two-sided t-test over 16 seeds, α = 10^-3.
+  for (auto decorrelation : {samplers::Decorrelation::scramble, samplers::Decorrelation::shift}) {
+    const auto t = low_frequency_test(
+        [&](std::uint64_t seed) { return image_pattern<2, 1>(samplers::SobolSampler(seed, decorrelation), P, N); }, 1.0);
+    INFO("decorrelation " << static_cast<int>(decorrelation) << ": mean D " << t.mean << " ± " << t.standard_error
+                          << ", low-frequency energy / white's " << t.measured_factor);
+    CHECK(std::abs(t.mean) <= kTwoSided * t.standard_error);
+  }
+}
+
+TEST_CASE("structured error: z-order and a joint pattern make the error blue", "[image][structure]") {
+  // Neighbouring pixels share one net (z-order) or the whole image is one (0, m, 3)-net
+  // (a joint Sobol' pattern): their errors cancel at low spatial frequencies. One-sided
+  // t-test over 16 seeds at α = 10^-3 that the energy below P/8 is under 3/4 of white's
+  // (measured: about 0.45 for both).
+  const auto zorder = low_frequency_test(
+      [](std::uint64_t seed) { return image_pattern<2, 1>(samplers::ZOrder(samplers::SobolSampler(seed), N, seed), P, N); },
+      0.75);
+  const auto joint = low_frequency_test(
+      [](std::uint64_t seed) { return patterns::Sobol<3>{}.with_seed(seed)(static_cast<std::size_t>(P * P * N)); }, 0.75);
+  INFO("z-order: low-frequency energy / white's " << zorder.measured_factor << "; joint " << joint.measured_factor);
+  CHECK(zorder.mean < -kOneSided * zorder.standard_error);
+  CHECK(joint.mean < -kOneSided * joint.standard_error);
+}
