@@ -47,6 +47,10 @@ if(FREQMC_OPENQMC_DIR)
 endif()
 
 if(TARGET freqmc::fftw)
+  # The image error of §3: rendering, spectra across pixels, the prediction on a support.
+  add_executable(bench_image bench_image.cpp)
+  target_link_libraries(bench_image PRIVATE freqmc::fftw freqmc_project_options benchmark::benchmark)
+  target_compile_options(bench_image PRIVATE -O3 -march=native -DNDEBUG $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_executable(bench_fast_spectrum bench_fast_spectrum.cpp)
   target_link_libraries(bench_fast_spectrum PRIVATE freqmc::fftw freqmc_project_options benchmark::benchmark)
   target_compile_options(bench_fast_spectrum PRIVATE -O3 -march=native -DNDEBUG $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <freqmc/analysis/aliasing.hpp>
+#include <freqmc/core/gauss_legendre.hpp>
 #include <freqmc/image/image_pattern.hpp>
 #include <freqmc/image/image_spectrum.hpp>
 #include <freqmc/image/moving_texture.hpp>
@@ -12,6 +13,8 @@
 #include <freqmc/image/render.hpp>
 #include <freqmc/image/support_spectrum.hpp>
 #include <freqmc/integrands/trigonometric.hpp>
+#include <freqmc/patterns/randomize.hpp>
+#include <freqmc/patterns/sobol.hpp>
 #include <freqmc/samplers/poisson.hpp>
 #include <freqmc/samplers/sobol.hpp>
 
@@ -85,6 +88,16 @@ TEST_CASE("image error: the error image's DFT is the aliases inside the window, 
     REQUIRE(predicted.truncation_bound.has_value());
     require_spectra_agree(measured, predicted,
                           *predicted.truncation_bound + predicted.rounding_bound + render_rounding(N, F, 2.0));
+  }
+  SECTION("Gaussian filter (σ = 0.7 pixels), box shutter: a few replicas are exact") {
+    const ImageSetup<1, 1> setup(P, PixelFilter::gaussian(0.7), {IntegrationWeight::uniform()});
+    const auto measured = image_spectrum<1>(error_image(f, pattern, setup), P);
+    const auto predicted = predicted_error_spectrum(f, pattern, setup, 4);
+    CHECK(*predicted.truncation_bound < 1e-15);
+    REQUIRE(predicted.truncation_bound.has_value());
+    // The Gaussian covers 2·9.2·0.7 + 1 ≈ 14 pixels: 14 taps per sample in the rendering.
+    require_spectra_agree(measured, predicted,
+                          *predicted.truncation_bound + predicted.rounding_bound + 7 * render_rounding(N, F, 1.0));
   }
   SECTION("the box filter has no bound, and its replica sums still converge to the measured spectrum") {
     const ImageSetup<1, 1> setup(P, PixelFilter::box(), {IntegrationWeight::uniform()});
@@ -161,6 +174,57 @@ TEST_CASE("image error: Parseval, the L2 image error from the spectra", "[image]
   CHECK(std::abs(measured.energy() - mean_square) <= 64 * kEps * mean_square);
 }
 
+TEST_CASE("image error: the expected error spectrum over random shifts is what rendering gives", "[image][expected]") {
+  // The prediction without rendering, E|Ê(ω)|² over a uniform toroidal shift of a joint
+  // pattern, against the mean over M = 2048 shifts of rendered error images: the image
+  // L2 error Σ_ω |Ê|² and its part at low frequencies |ω|∞ ≤ 1. Two-sided t-test at
+  // α = 10^-3 (t_2047 = 3.30), widened by the prediction's truncation bound: the Gaussian
+  // filter's replicas vanish like a Gaussian, so S = 4 leaves out below 10^-15.
+  const MovingTexture<2, 1> f(0.25, {{{2, 1}, {1}, 0.5, 0.2}, {{9, -3}, {-1}, 0.4, -1.0}, {{-1, 13}, {2}, 0.3, 0.7}});
+  const std::int64_t P = 6;
+  const ImageSetup<2, 1> setup(P, PixelFilter::gaussian(0.6), {IntegrationWeight::uniform()});
+  const auto base = patterns::Sobol<3>{}.with_seed(4)(static_cast<std::size_t>(P * P * 2));
+  const auto expected = expected_error_spectrum(f, base, setup, 4);
+  REQUIRE(expected.energy_bound.has_value());
+  CHECK(*expected.energy_bound < 1e-12 * expected.energy);
+  auto low = [&](const std::vector<double>& power) {
+    double sum = 0;
+    for (std::size_t w = 0; w < power.size(); ++w) {
+      const auto j = setup.pixel(w);
+      const bool near = (j[0] <= 1 || j[0] == P - 1) && (j[1] <= 1 || j[1] == P - 1);
+      if (near) sum += power[w];
+    }
+    return sum;
+  };
+  constexpr int M = 2048;
+  RandomSequence rng(RandomStream(23, 0));
+  std::vector<double> energies, lows;
+  for (int r = 0; r < M; ++r) {
+    const Point<3> shift(rng.uniform(), rng.uniform(), rng.uniform());
+    const auto e = error_image(f, patterns::cranley_patterson(base, shift), setup);
+    const auto spectrum = image_spectrum<2>(e, P);
+    std::vector<double> power;
+    for (const auto& v : spectrum.values) power.push_back(std::norm(v));
+    energies.push_back(spectrum.energy());
+    lows.push_back(low(power));
+  }
+  auto t_test = [&](const std::vector<double>& x, double predicted, double bound, const char* what) {
+    double mean = 0, var = 0;
+    for (double v : x) mean += v / M;
+    for (double v : x) var += (v - mean) * (v - mean) / (M - 1);
+    const double se = std::sqrt(var / M);
+    INFO(what << ": measured " << mean << " ± " << se << ", predicted " << predicted << ", bound " << bound);
+    CHECK(std::abs(mean - predicted) <= 3.30 * se + bound);
+    CHECK(se < 0.02 * predicted);  // the test has power: the error is resolved to 2 %
+  };
+  t_test(energies, expected.energy, *expected.energy_bound, "image L2 error");
+  t_test(lows, low(expected.power), 9 * *expected.truncation_bound, "energy at |ω|∞ ≤ 1");
+  // A different pattern's prediction is not this one's: the test can tell patterns apart.
+  const auto other = expected_error_spectrum(f, patterns::Sobol<3>{}.with_seed(4)(static_cast<std::size_t>(P * P * 8)),
+                                             setup, 4);
+  CHECK(other.energy < 0.5 * expected.energy);
+}
+
 TEST_CASE("image error: the pattern's spectrum on the support is the direct sum, to its stated accuracy",
           "[image][accuracy]") {
   // Against a long-double sum whose phases are exact: x = x_h + x_l, x_h its first 32
@@ -216,11 +280,46 @@ TEST_CASE("image error: the pattern's spectrum on the support is the direct sum,
   CHECK(worst > 0);
 }
 
+TEST_CASE("pixel filter: the Gaussian's spectrum and replica bounds", "[image][filter]") {
+  // λ̂(ν) against Gauss–Legendre over its cut [−9.2σ, 9.2σ] (400 nodes: the profile is
+  // entire, 10^-15 of its mass is below the rounding), and the replica sums against the
+  // bounds, by direct summation.
+  const auto rule = detail::gauss_legendre_rule(400);
+  for (double sigma : {0.05, 0.5, 1.5}) {
+    const PixelFilter g = PixelFilter::gaussian(sigma);
+    CHECK(g.radius() == Approx(9.2 * sigma));
+    for (double nu : {0.0, 0.1, 0.37, 1.0, 2.5}) {
+      double integral = 0;
+      for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
+        const double u = g.radius() * (2 * rule.nodes[i] - 1);
+        integral += 2 * g.radius() * rule.weights[i] * g.profile(u) * std::cos(2 * 3.14159265358979323846 * nu * u);
+      }
+      INFO("σ " << sigma << ", ν " << nu);
+      CHECK(std::abs(g.spectrum(nu) - integral) <= 1e-14);
+    }
+    for (double nu : {0.0, 0.3, 0.5, 0.99}) {
+      double all = 0, tail = 0;
+      for (int s = -200; s <= 200; ++s) {
+        all += std::fabs(g.spectrum(nu + s));
+        if (std::abs(s) > 3) tail += std::fabs(g.spectrum(nu + s));
+      }
+      CHECK(all <= g.replica_sum_bound());
+      CHECK(tail <= g.replica_tail_bound(3));
+    }
+  }
+  CHECK(PixelFilter::gaussian(0.5).replica_tail_bound(4) < 1e-30);
+  CHECK(PixelFilter::tent().spectrum(0.5) == Approx(4 / (3.14159265358979323846 * 3.14159265358979323846)));
+}
+
 TEST_CASE("image error: bad input is refused with a clear error", "[image][errors]") {
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH((ImageSetup<1, 1>(0, PixelFilter::box())), Contains("pixels per axis, not 0"));
   CHECK_THROWS_WITH((ImageSetup<2, 1>(std::int64_t{1} << 15, PixelFilter::box())), Contains("pixels per axis"));
   CHECK_THROWS_WITH(PixelFilter(static_cast<FilterShape>(7)), Contains("pixel filter's shape"));
+  CHECK_THROWS_WITH(PixelFilter::gaussian(0.0), Contains("σ = 0 pixels must lie in (0, 1.5]"));
+  CHECK_THROWS_WITH(PixelFilter::gaussian(-1.0), Contains("must lie in (0, 1.5]"));
+  CHECK_THROWS_WITH(PixelFilter::gaussian(std::nan("")), Contains("must lie in (0, 1.5]"));
+  CHECK_THROWS_WITH(PixelFilter::gaussian(2.0), Contains("must lie in (0, 1.5]"));
   CHECK_THROWS_WITH(IntegrationWeight(static_cast<WeightShape>(-1)), Contains("integration weight's shape"));
   CHECK_THROWS_WITH(image_spectrum<1>(std::vector<double>(15, 0.0), 16), Contains("has 16 values, not 15"));
   CHECK_THROWS_WITH(image_spectrum<1>(std::vector<double>{0.0, std::nan("")}, 2), Contains("not finite"));

@@ -379,6 +379,8 @@ TEST_CASE("moving box: bad input is refused with a clear error", "[image][scenes
   CHECK_THROWS_WITH((MovingBox<1, 1>({std::int64_t{1} << 21}, 0.0, 0.5, {1.0})), Contains("past ±2^20"));
   const MovingBox<1, 1> f({1}, 0.0, 0.5, {1e-30});
   CHECK_THROWS_WITH(f.true_image(ImageSetup<1, 1>(64, PixelFilter::tent())), Contains("shears differ too much"));
+  CHECK_THROWS_WITH(moving_edge<1>({1}, 0.0, 0.3).true_image(ImageSetup<1, 1>(8, PixelFilter::gaussian())),
+                    Contains("box or the tent filter"));
   const ImageSetup<1, 1> setup(8, PixelFilter::tent());
   CHECK_THROWS_WITH(f.weighted_spectrum(setup, {-1, 0}), Contains("H = -1"));
   const MovingBox<2, 3> g({1, 1}, 0.0, 0.5, {1.0, 1.0, 1.0});

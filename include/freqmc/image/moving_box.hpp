@@ -301,9 +301,12 @@ class MovingBox {
 
   /// The true image I(x_j), eq. (21), in closed form (the file comment's box spline).
   /// @param setup the pixels, filter and weights.
-  /// @pre the shears' condition κ ≤ 2^44 (throws freqmc::invalid_argument).
+  /// @pre the box or the tent filter (the Gaussian's image of an edge has no closed form
+  ///      here), and the shears' condition κ ≤ 2^44 (throws freqmc::invalid_argument).
   /// @return the P^p pixel values, j_0 fastest.
   std::vector<double> true_image(const ImageSetup<ImageDim, IntegrationDim>& setup) const {
+    if (setup.filter().shape() == FilterShape::gaussian)
+      detail::fail("a moving box's closed-form image needs the box or the tent filter, not the Gaussian");
     const std::int64_t P = setup.pixels();
     double alpha[detail::kMaxUniforms] = {};
     int m = 0;

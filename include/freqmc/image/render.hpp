@@ -27,18 +27,21 @@ namespace freqmc {
 
 namespace detail {
 
-/// The pixels (raw index, not wrapped) whose filter covers image coordinate u = x·P on
-/// one axis, and the filter's value P·λ there: at most three for the profiles here.
+/// The pixels (wrapped onto the image) whose filter covers image coordinate u = x·P on
+/// one axis, and the filter's value P·λ there: at most kMaxFilterTaps (the Gaussian's
+/// cut at its largest σ spans 2·9.2·1.5 + 1 < 29 pixels).
+inline constexpr int kMaxFilterTaps = 32;
 struct FilterTaps {
   int count = 0;
-  std::int64_t pixel[3] = {};
-  double value[3] = {};
+  std::int64_t pixel[kMaxFilterTaps];  // the first `count` are set
+  double value[kMaxFilterTaps];
 };
 inline FilterTaps filter_taps(const PixelFilter& filter, double u, std::int64_t P) noexcept {
   FilterTaps taps;
   const double r = filter.radius();
   const auto first = static_cast<std::int64_t>(std::floor(u - 0.5 - r));
-  for (std::int64_t j = first; j <= first + 3 && taps.count < 3; ++j) {
+  const auto last = static_cast<std::int64_t>(std::ceil(u - 0.5 + r));
+  for (std::int64_t j = first; j <= last && taps.count < kMaxFilterTaps; ++j) {
     const double v = filter.profile(u - (static_cast<double>(j) + 0.5));
     if (v > 0.0) {
       taps.pixel[taps.count] = ((j % P) + P) % P;
