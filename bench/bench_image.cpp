@@ -140,8 +140,31 @@ void BM_CubeSpectrum(benchmark::State& state) {
   state.counters["frequencies"] = static_cast<double>(grid.size());
 }
 
+// One pixel's expected squared error in 5-D (256² pixels × time × lens) from its
+// spectrum on the tube around the sheared line, for random sampling and for shifted
+// jitter of 2^5 strata: the tube's size against the cube that holds it, and the bound
+// on what the tube leaves out against the variance.
+void BM_PixelVariance5D(benchmark::State& state) {
+  const MovingBox<2, 3> f({16, 16}, 0.1, 0.5, {0.5, 0.1, -0.1});
+  const ImageSetup<2, 3> setup(256, PixelFilter::box());
+  const SceneTruncation cut{state.range(0), state.range(1)};
+  PixelVariance white, jitter;
+  for (auto _ : state) {
+    const auto spectrum = f.pixel_spectrum(setup, {17, 200}, cut);
+    white = predicted_pixel_variance(spectrum, RandomPower{32.0});
+    jitter = predicted_pixel_variance(spectrum, JitteredPower<5>{{2, 2, 2, 2, 2}});
+    benchmark::DoNotOptimize(jitter.variance);
+  }
+  state.counters["frequencies"] = static_cast<double>(white.frequencies);
+  state.counters["cube_frequencies"] = white.cube_frequencies;
+  state.counters["white_variance"] = white.variance;
+  state.counters["jitter_variance"] = jitter.variance;
+  state.counters["bound_over_variance"] = jitter.bound / jitter.variance;
+}
+
 }  // namespace
 
+BENCHMARK(BM_PixelVariance5D)->Args({64, 2})->Args({128, 2})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ImagePattern)->Args({512, 16})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderErrorImage)->Args({512, 16})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrueImage)->Arg(512)->Unit(benchmark::kMillisecond);

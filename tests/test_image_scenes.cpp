@@ -11,6 +11,7 @@
 #include <freqmc/image/image_spectrum.hpp>
 #include <freqmc/image/moving_box.hpp>
 #include <freqmc/image/moving_texture.hpp>
+#include <freqmc/image/pixel_variance.hpp>
 #include <freqmc/image/prediction.hpp>
 #include <freqmc/image/render.hpp>
 #include <freqmc/image/scene_algebra.hpp>
@@ -369,6 +370,80 @@ TEST_CASE("image error: the identity on a moving edge, converging as the support
   }
 }
 
+TEST_CASE("pixel variance: the support's sum is Parseval's, to the bound on what it leaves out", "[image][pixel]") {
+  // For random sampling E|Ŝ(k)|² = 1/N, so Var e_j = (‖h_j‖² − (∫h_j)²)/N exactly: the
+  // support's sum must fall short of it by no more than its bound, and the bound must be
+  // small (the support holds the pixel's energy).
+  auto check = [](const auto& f, const auto& setup, const auto& pixel, SceneTruncation cut, double share) {
+    const auto spectrum = f.pixel_spectrum(setup, pixel, cut);
+    const RandomPower white{16.0};
+    const auto predicted = predicted_pixel_variance(spectrum, white);
+    const double exact = (spectrum.energy - spectrum.mean * spectrum.mean) / 16.0;
+    INFO("support " << predicted.frequencies << " of a cube of " << predicted.cube_frequencies << ": variance "
+                    << predicted.variance << ", exact " << exact << ", bound " << predicted.bound);
+    CHECK(std::abs(predicted.variance - exact) <= predicted.bound);
+    CHECK(predicted.bound <= share * exact);
+    CHECK(exact > 1e-4);
+    // The true pixel value is the closed-form image's (a pixel of the box filter).
+    const auto image = f.true_image(setup);
+    std::size_t index = 0, stride = 1;
+    for (std::size_t a = 0; a < pixel.size(); ++a, stride *= static_cast<std::size_t>(setup.pixels()))
+      index += static_cast<std::size_t>(pixel[a]) * stride;
+    CHECK(std::abs(spectrum.mean - image[index]) <= 8 * kEps);
+  };
+  SECTION("an image × time") {
+    const MovingBox<2, 1> f({1, 2}, 0.2, 0.4, {0.7}, 0.9, 0.1);
+    check(f, ImageSetup<2, 1>(16, PixelFilter::box()), std::array<std::int64_t, 2>{3, 7}, {96, 6}, 0.05);
+  }
+  SECTION("hard: 256² pixels × time × lens, the 5-D support of a defocused moving edge") {
+    // The tube around the sheared line (about 2·10^3 frequencies kept) holds what the cube
+    // ‖k‖∞ ≤ 70 around it, 1.6·10^9 frequencies, would.
+    const MovingBox<2, 3> f({8, 8}, 0.1, 0.5, {0.5, 0.1, -0.1});
+    const ImageSetup<2, 3> setup(256, PixelFilter::box());
+    check(f, setup, std::array<std::int64_t, 2>{17, 200}, {64, 2}, 0.1);
+  }
+}
+
+TEST_CASE("pixel variance: shifted jitter's predicted error is what rendering gives", "[image][pixel]") {
+  // Jitter of 2 × 2 × 4 strata over a pixel's (u, t) torus under a uniform shift: the
+  // pixel's squared error over M = 4096 realizations against the prediction from the
+  // support, two-sided t-test at α = 10^-3 (t = 3.29), widened by the bound.
+  const MovingBox<2, 1> f({1, 2}, 0.2, 0.4, {0.7}, 0.9, 0.1);
+  const ImageSetup<2, 1> setup(16, PixelFilter::box());
+  const std::array<std::int64_t, 2> pixel{3, 7};
+  const auto spectrum = f.pixel_spectrum(setup, pixel, {96, 6});
+  const JitteredPower<3> jitter{{2, 2, 4}};
+  const auto predicted = predicted_pixel_variance(spectrum, jitter);
+  const auto white = predicted_pixel_variance(spectrum, RandomPower{16.0});
+  RandomSequence rng(RandomStream(31, 0));
+  constexpr int M = 4096;
+  double mean = 0, square = 0;
+  for (int r = 0; r < M; ++r) {
+    const double shift[3] = {rng.uniform(), rng.uniform(), rng.uniform()};
+    double sum = 0;
+    for (int c0 = 0; c0 < 2; ++c0)
+      for (int c1 = 0; c1 < 2; ++c1)
+        for (int c2 = 0; c2 < 4; ++c2) {
+          const double cell[3] = {(c0 + rng.uniform()) / 2, (c1 + rng.uniform()) / 2, (c2 + rng.uniform()) / 4};
+          double y[3];
+          for (int d = 0; d < 3; ++d) {
+            y[d] = cell[d] + shift[d];
+            y[d] -= std::floor(y[d]);
+          }
+          sum += f(Point<3>((static_cast<double>(pixel[0]) + y[0]) / 16.0, (static_cast<double>(pixel[1]) + y[1]) / 16.0, y[2]));
+        }
+    const double e = sum / 16 - spectrum.mean;
+    mean += e * e / M;
+    square += e * e * e * e / M;
+  }
+  const double se = std::sqrt((square - mean * mean) / (M - 1));
+  INFO("measured " << mean << " ± " << se << ", predicted " << predicted.variance << " (bound " << predicted.bound
+                   << "), random sampling's " << white.variance);
+  CHECK(std::abs(mean - predicted.variance) <= 3.29 * se + predicted.bound);
+  CHECK(se < 0.05 * predicted.variance);
+  CHECK(predicted.variance < 0.7 * white.variance);  // jitter's gain, resolved by the test
+}
+
 TEST_CASE("moving box: bad input is refused with a clear error", "[image][scenes][errors]") {
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH((MovingBox<2, 1>({0, 0}, 0.0, 0.5, {1.0})), Contains("direction n ≠ 0"));
@@ -383,6 +458,10 @@ TEST_CASE("moving box: bad input is refused with a clear error", "[image][scenes
                     Contains("box or the tent filter"));
   const ImageSetup<1, 1> setup(8, PixelFilter::tent());
   CHECK_THROWS_WITH(f.weighted_spectrum(setup, {-1, 0}), Contains("H = -1"));
+  CHECK_THROWS_WITH(f.pixel_spectrum(ImageSetup<1, 1>(8, PixelFilter::tent()), {0}, {4, 2}), Contains("box filter"));
+  CHECK_THROWS_WITH(f.pixel_spectrum(ImageSetup<1, 1>(8, PixelFilter::box(), {IntegrationWeight::hat()}), {0}, {4, 2}),
+                    Contains("uniform weights"));
+  CHECK_THROWS_WITH(f.pixel_spectrum(ImageSetup<1, 1>(8, PixelFilter::box()), {8}, {4, 2}), Contains("outside the image"));
   const MovingBox<2, 3> g({1, 1}, 0.0, 0.5, {1.0, 1.0, 1.0});
   CHECK_THROWS_WITH(g.weighted_spectrum(ImageSetup<2, 3>(8, PixelFilter::tent()), {1 << 20, 100}),
                     Contains("past 2^32"));

@@ -17,7 +17,10 @@
 //                             anisotropy, low-frequency energy, neighbour correlation
 //   image/float_image.hpp     float images (PFM) from and to files
 //   image/support_spectrum.hpp the pattern's spectrum on a scene's support, as one GEMM
-//   image/prediction.hpp      the error image's spectrum from Ŝ and f̂ (eq. 23), Parseval
+//   image/prediction.hpp      the error image's spectrum from Ŝ and f̂ (eq. 23), Parseval,
+//                             and its expectation over a random shift
+//   image/pixel_variance.hpp  one pixel's expected squared error on a scene's support, where
+//                             the frequency cube cannot be held (5-D)
 #pragma once
 
 #include "freqmc/image/error_analysis.hpp"
@@ -28,6 +31,7 @@
 #include "freqmc/image/image_spectrum.hpp"
 #include "freqmc/image/moving_box.hpp"
 #include "freqmc/image/moving_texture.hpp"
+#include "freqmc/image/pixel_variance.hpp"
 #include "freqmc/image/prediction.hpp"
 #include "freqmc/image/render.hpp"
 #include "freqmc/image/scene.hpp"

@@ -32,12 +32,14 @@
 // whose shears differ by more than that is refused rather than given a wrong reference).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <set>
 #include <vector>
 
 #include "freqmc/core/constants.hpp"
@@ -46,6 +48,7 @@
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/phase.hpp"
 #include "freqmc/image/image_setup.hpp"
+#include "freqmc/image/pixel_variance.hpp"
 #include "freqmc/image/scene.hpp"
 
 namespace freqmc {
@@ -308,6 +311,183 @@ class MovingBox {
     if (setup.filter().shape() == FilterShape::gaussian)
       detail::fail("a moving box's closed-form image needs the box or the tent filter, not the Gaussian");
     const std::int64_t P = setup.pixels();
+    const detail::UniformSumBox box = uniform_sum(setup);
+    // The pixel enters s_j only through n·x_j's numerator (pixel_numerator): at most 2P
+    // distinct values.
+    const std::int64_t period = 2 * P;
+    std::vector<double> by_phase(ImageDim == 2 ? static_cast<std::size_t>(period) : 0,
+                                 std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> image(setup.pixel_count());
+    for (std::size_t index = 0; index < image.size(); ++index) {
+      const std::int64_t numerator = pixel_numerator(setup.pixel(index), P);
+      double* cached = ImageDim == 2 ? &by_phase[static_cast<std::size_t>(numerator)] : nullptr;
+      double probability = cached != nullptr ? *cached : std::numeric_limits<double>::quiet_NaN();
+      if (std::isnan(probability)) {
+        probability = box(centre(numerator, P));
+        if (cached != nullptr) *cached = probability;
+      }
+      image[index] = outside_ + (inside_ - outside_) * probability;
+    }
+    return image;
+  }
+
+  /// The pixel integrand's spectrum on its own torus (image/pixel_variance.hpp), for the
+  /// box filter and uniform weights: h_j(u, t) = f((j + u)/P, t),
+  ///   ĥ_j(κ, β) = outside·[κ, β = 0] + Δ Σ_{|k| ≤ H} ĝ_k e^{2πik(n·j/P − c)} Π_a E(κ_a − kn_a/P) Π_b E(β_b + kv_b),
+  /// E(ν) = ∫_0^1 e^{−2πiνu} du, on the tube |κ_a − kn_a/P| ≤ R, |β_b + kv_b| ≤ R around the
+  /// sheared line; the harmonics past H are bounded term by term (|ĝ_k| ≤ |Δ|/(π|k|) and
+  /// |E(ν)| ≤ 1/(π|ν|)), and ‖h_j‖² = outside² + (inside² − outside²)·P(box) is exact.
+  /// @param setup the pixels (the box filter, uniform weights).
+  /// @param pixel j, each 0 ≤ j_a < P.
+  /// @param cut H and R.
+  /// @pre the box filter and uniform weights, j inside the image, 0 ≤ H, R ≤ 2^20, the tube
+  ///      of at most 2^24 frequencies (throws freqmc::invalid_argument).
+  /// @return the terms, the exact energy and mean, each coefficient's error bound.
+  PixelSpectrum<ImageDim, IntegrationDim> pixel_spectrum(const ImageSetup<ImageDim, IntegrationDim>& setup,
+                                                         const std::array<std::int64_t, std::size_t{ImageDim}>& pixel,
+                                                         const SceneTruncation& cut) const {
+    constexpr int Dim = ImageDim + IntegrationDim;
+    detail::check_truncation(cut);
+    if (setup.filter().shape() != FilterShape::box)
+      detail::fail("a pixel's own spectrum needs the box filter (the pixel is the integration domain)");
+    for (int b = 0; b < IntegrationDim; ++b)
+      if (setup.weight(b).shape() != WeightShape::uniform)
+        detail::fail("a pixel's own spectrum needs uniform weights (its energy ‖h‖² is then exact)");
+    const std::int64_t P = setup.pixels();
+    for (std::int64_t j : pixel)
+      if (j < 0 || j >= P) detail::fail("pixel coordinate ", j, " is outside the image's 0 … ", P - 1);
+    const auto H = cut.harmonics, R = cut.weight_band;
+    double tube = static_cast<double>(2 * H + 1);
+    for (int d = 0; d < Dim; ++d) tube *= static_cast<double>(2 * R + 1);
+    if (tube > 16777216.0) detail::fail("a pixel's tube of ", tube, " frequencies is past 2^24");
+    // The shear of axis d per harmonic: n_a/P on the image axes, −v_b on the others.
+    std::array<double, std::size_t{Dim}> shear{};
+    for (int a = 0; a < ImageDim; ++a)
+      shear[static_cast<std::size_t>(a)] = static_cast<double>(n_[static_cast<std::size_t>(a)]) / static_cast<double>(P);
+    for (int b = 0; b < IntegrationDim; ++b) shear[static_cast<std::size_t>(ImageDim + b)] = -v_[static_cast<std::size_t>(b)];
+    using Key = std::array<std::int64_t, std::size_t{Dim}>;
+    std::set<Key> support;
+    for (std::int64_t k = -H; k <= H; ++k) {
+      Key first{}, last{}, key{};
+      for (std::size_t d = 0; d < std::size_t{Dim}; ++d) {
+        const double centre = static_cast<double>(k) * shear[d];
+        first[d] = static_cast<std::int64_t>(std::ceil(centre - static_cast<double>(R)));
+        last[d] = static_cast<std::int64_t>(std::floor(centre + static_cast<double>(R)));
+      }
+      key = first;
+      while (true) {
+        support.insert(key);
+        std::size_t d = 0;
+        for (; d < std::size_t{Dim}; ++d) {
+          if (++key[d] <= last[d]) break;
+          key[d] = first[d];
+        }
+        if (d == std::size_t{Dim}) break;
+      }
+    }
+    // e^{2πik(n·j/P − c − a/2)} sin(πka)/(πk): n·j mod P in integers.
+    std::int64_t nj = 0;
+    for (int a = 0; a < ImageDim; ++a)
+      nj = (nj + (n_[static_cast<std::size_t>(a)] % P) * pixel[static_cast<std::size_t>(a)]) % P;
+    if (nj < 0) nj += P;
+    std::vector<std::complex<double>> harmonic(static_cast<std::size_t>(2 * H + 1));
+    for (std::int64_t k = -H; k <= H; ++k) {
+      if (k == 0) {
+        harmonic[static_cast<std::size_t>(H)] = a_;
+        continue;
+      }
+      const auto kd = static_cast<double>(k);
+      const double turn = static_cast<double>((((k % P) * nj) % P + P) % P) / static_cast<double>(P) -
+                          detail::phase(kd, 0.5 * a_) - detail::phase(kd, c_);
+      double s = 0, cs = 0, sn = 0, cn = 0;
+      detail::sincos_turn(turn, s, cs);
+      detail::sincos_turn(detail::phase(kd, 0.5 * a_), sn, cn);
+      const double magnitude = sn / (detail::pi * kd);
+      harmonic[static_cast<std::size_t>(k + H)] = {magnitude * cs, magnitude * s};
+    }
+    const IntegrationWeight uniform;
+    const double contrast = inside_ - outside_;
+    PixelSpectrum<ImageDim, IntegrationDim> out;
+    out.terms.reserve(support.size());
+    std::array<double, std::size_t{Dim}> reach{};  // max |key_d|
+    for (const Key& key : support) {
+      std::complex<double> sum = 0.0;
+      bool zero = true;
+      for (std::size_t d = 0; d < std::size_t{Dim}; ++d) {
+        zero = zero && key[d] == 0;
+        reach[d] = std::max(reach[d], std::fabs(static_cast<double>(key[d])));
+      }
+      for (std::int64_t k = -H; k <= H; ++k) {
+        std::complex<double> product = harmonic[static_cast<std::size_t>(k + H)];
+        for (std::size_t d = 0; d < std::size_t{Dim}; ++d) {
+          // ν = key_d − k·shear_d, the product split exactly.
+          const double kd = static_cast<double>(k), p = kd * shear[d];
+          const double nu = (static_cast<double>(key[d]) - p) - std::fma(kd, shear[d], -p);
+          product *= uniform.transform(nu);
+        }
+        sum += product;
+      }
+      SceneFrequency<ImageDim, IntegrationDim> term{};
+      for (int a = 0; a < ImageDim; ++a) term.image[static_cast<std::size_t>(a)] = key[static_cast<std::size_t>(a)];
+      for (int b = 0; b < IntegrationDim; ++b)
+        term.integration[static_cast<std::size_t>(b)] = key[static_cast<std::size_t>(ImageDim + b)];
+      term.coefficient = contrast * sum + (zero ? outside_ : 0.0);
+      out.terms.push_back(term);
+    }
+    for (double r : reach) out.cube_bound = std::max(out.cube_bound, static_cast<std::int64_t>(r));
+    // δ per frequency: Σ_{|k| > H} |Δ|/(π|k|) Π_d min(1, 1/(π(|k shear_d| − |key_d|))) over the
+    // sheared axes, summed while some factor is still 1 and 64 terms on, then bounded by
+    // the last term's k^{1−γ} tail (γ = 1 + the sheared axes; term(k)·k^γ decreases once
+    // every gap is positive, so Σ_{k > K} term ≤ term(K)·K/(γ − 1)).
+    double gamma = 1.0;
+    for (double sh : shear) gamma += sh != 0.0 ? 1.0 : 0.0;
+    const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * static_cast<double>(2 * H + 1) *
+                            (std::fabs(contrast) + std::fabs(outside_));
+    out.coefficient_errors.reserve(out.terms.size());
+    for (const Key& key : support) {
+      auto term = [&](double k) {
+        double b = std::fabs(contrast) / (detail::pi * k);
+        for (std::size_t d = 0; d < std::size_t{Dim}; ++d) {
+          if (shear[d] == 0.0) continue;
+          const double gap = k * std::fabs(shear[d]) - std::fabs(static_cast<double>(key[d]));
+          b *= gap > 1.0 / detail::pi ? 1.0 / (detail::pi * gap) : 1.0;
+        }
+        return b;
+      };
+      double onset = static_cast<double>(H + 1);  // where every gap exceeds 1/π
+      for (std::size_t d = 0; d < std::size_t{Dim}; ++d)
+        if (shear[d] != 0.0)
+          onset = std::max(onset, std::ceil((std::fabs(static_cast<double>(key[d])) + 1.0) / std::fabs(shear[d])));
+      const double last = onset + 64.0;
+      double delta = 0.0;
+      for (double k = static_cast<double>(H + 1); k <= last; k += 1.0) delta += 2.0 * term(k);
+      delta += 2.0 * term(last) * last / (gamma - 1.0);
+      out.coefficient_errors.push_back(delta * (1.0 + 1e-12) + rounding);
+    }
+    // A frequency whose coefficient is not known to 10^-3 of itself (the tube's rim, where
+    // harmonics past H still weigh) is left out: Parseval's left-out energy counts it
+    // exactly, where keeping it would cost its δ in the bound.
+    std::size_t kept = 0;
+    for (std::size_t t = 0; t < out.terms.size(); ++t)
+      if (out.coefficient_errors[t] <= 1e-3 * std::abs(out.terms[t].coefficient)) {
+        out.terms[kept] = out.terms[t];
+        out.coefficient_errors[kept] = out.coefficient_errors[t];
+        ++kept;
+      }
+    out.terms.resize(kept);
+    out.coefficient_errors.resize(kept);
+    // The mean and the energy from the pixel's box spline.
+    std::array<std::int64_t, std::size_t{ImageDim}> j = pixel;
+    const double probability = uniform_sum(setup)(centre(pixel_numerator(j, P), P));
+    out.mean = outside_ + contrast * probability;
+    out.energy = outside_ * outside_ + (inside_ * inside_ - outside_ * outside_) * probability;
+    return out;
+  }
+
+ private:
+  // The box spline of the filter's and weights' uniforms along n (file comment).
+  detail::UniformSumBox uniform_sum(const ImageSetup<ImageDim, IntegrationDim>& setup) const {
+    const std::int64_t P = setup.pixels();
     double alpha[detail::kMaxUniforms] = {};
     int m = 0;
     const int copies = setup.filter().shape() == FilterShape::tent ? 2 : 1;
@@ -325,37 +505,28 @@ class MovingBox {
         alpha[m++] = v;
       }
     }
-    const detail::UniformSumBox box(alpha, m, a_);
+    detail::UniformSumBox box(alpha, m, a_);
     if (!(box.condition() <= 17592186044416.0))  // 2^44: the rounding stays below 2^-53
       detail::fail("a moving box's shears differ too much for its closed-form image (condition ", box.condition(),
                    " past 2^44): the image's 1/P and the velocities must be within about 2^44/m! of each other");
-    // s_j = n·x_j − v·½ − c, with n·x_j mod 1 = (Σ n_a(2j_a + 1) mod 2P)/(2P): the pixel
-    // enters only through that integer, so at most 2P distinct values.
-    detail::DoubleDouble shift{-c_, 0.0};
-    for (int b = 0; b < IntegrationDim; ++b) shift = detail::dd_sum(shift, {-0.5 * v_[static_cast<std::size_t>(b)], 0.0});
+    return box;
+  }
+  // Σ_a n_a(2j_a + 1) mod 2P: n·x_j mod 1 times 2P, in integers.
+  std::int64_t pixel_numerator(const std::array<std::int64_t, std::size_t{ImageDim}>& j, std::int64_t P) const noexcept {
     const std::int64_t period = 2 * P;
-    std::vector<double> by_phase(ImageDim == 2 ? static_cast<std::size_t>(period) : 0,
-                                 std::numeric_limits<double>::quiet_NaN());
-    std::vector<double> image(setup.pixel_count());
-    for (std::size_t index = 0; index < image.size(); ++index) {
-      const auto j = setup.pixel(index);
-      std::int64_t numerator = 0;
-      for (int a = 0; a < ImageDim; ++a)
-        numerator = (numerator + (n_[static_cast<std::size_t>(a)] % period) * (2 * j[static_cast<std::size_t>(a)] + 1)) % period;
-      if (numerator < 0) numerator += period;
-      double* cached = ImageDim == 2 ? &by_phase[static_cast<std::size_t>(numerator)] : nullptr;
-      double probability = cached != nullptr ? *cached : std::numeric_limits<double>::quiet_NaN();
-      if (std::isnan(probability)) {
-        const detail::DoubleDouble turn = detail::dd_quotient({static_cast<double>(numerator), 0.0}, static_cast<double>(period));
-        probability = box(detail::dd_sum(turn, shift));
-        if (cached != nullptr) *cached = probability;
-      }
-      image[index] = outside_ + (inside_ - outside_) * probability;
-    }
-    return image;
+    std::int64_t numerator = 0;
+    for (int a = 0; a < ImageDim; ++a)
+      numerator = (numerator + (n_[static_cast<std::size_t>(a)] % period) * (2 * j[static_cast<std::size_t>(a)] + 1)) % period;
+    return numerator < 0 ? numerator + period : numerator;
+  }
+  // s_j = n·x_j − v·½ − c in double-double.
+  detail::DoubleDouble centre(std::int64_t numerator, std::int64_t P) const noexcept {
+    detail::DoubleDouble s = detail::dd_quotient({static_cast<double>(numerator), 0.0}, static_cast<double>(2 * P));
+    s = detail::dd_sum(s, {-c_, 0.0});
+    for (int b = 0; b < IntegrationDim; ++b) s = detail::dd_sum(s, {-0.5 * v_[static_cast<std::size_t>(b)], 0.0});
+    return s;
   }
 
- private:
   std::array<std::int64_t, std::size_t{ImageDim}> n_;
   double c_, a_;
   std::array<double, std::size_t{IntegrationDim}> v_;
