@@ -6,6 +6,9 @@
 #include <catch2/catch.hpp>
 
 #include <freqmc/image/error_analysis.hpp>
+#include <freqmc/image/prediction.hpp>
+#include <freqmc/patterns/randomize.hpp>
+#include <freqmc/spectrum/direct.hpp>
 #include <freqmc/image/image_pattern.hpp>
 #include <freqmc/image/image_spectrum.hpp>
 #include <freqmc/image/moving_box.hpp>
@@ -145,4 +148,108 @@ TEST_CASE("structured error: z-order and a joint pattern make the error blue", "
   INFO("z-order: low-frequency energy / white's " << zorder.measured_factor << "; joint " << joint.measured_factor);
   CHECK(zorder.mean < -kOneSided * zorder.standard_error);
   CHECK(joint.mean < -kOneSided * joint.standard_error);
+}
+
+namespace {
+
+// Mitchell's cylinder and the paper's window, over a scanline × time: 32 pixels, 8
+// samples each, one pattern over (x, t). `cylinder`: 8 times t_g, stratified, each with a
+// regular row of one sample per pixel at a random offset, so Ŝ(k_x, k_t) = 0 for every
+// k_x ≢ 0 (mod 32) and every k_t (Mitchell 1991's criterion, exactly). `window`: the
+// same with every time jittered by a 64th of the interval: the low temporal
+// frequencies, which the shutter's window keeps, are the cylinder's, but at |k_t| ≳ 64 the
+// rows no longer cancel and the cylinder fills. `inside`: the same rows with each sample
+// at a random place in its pixel: energy at low k_x and low k_t, inside the window.
+enum class Design { cylinder, window, inside };
+constexpr std::int64_t kPixels = 32;
+constexpr int kTimes = 8;
+
+SamplingPattern<2> design(Design kind, std::uint64_t seed) {
+  RandomSequence rng(RandomStream(seed, 1));
+  PointMatrix<2> points(2, kPixels * kTimes);
+  Eigen::Index c = 0;
+  for (int g = 0; g < kTimes; ++g) {
+    const double t = (g + rng.uniform()) / kTimes, offset = rng.uniform();
+    for (std::int64_t i = 0; i < kPixels; ++i, ++c) {
+      double x = (static_cast<double>(i) + offset) / kPixels, time = t;
+      if (kind == Design::window) {
+        time += (rng.uniform() - 0.5) / (8.0 * kTimes);
+        time -= std::floor(time);
+      }
+      if (kind == Design::inside) x = (static_cast<double>(i) + rng.uniform()) / kPixels;
+      points(0, c) = x;
+      points(1, c) = time;
+    }
+  }
+  return SamplingPattern<2>(std::move(points));
+}
+
+// Σ |Ŝ(k)|² over the cylinder 0 < |k_x| < 32, |k_t| ≤ 256.
+double cylinder_energy(const SamplingPattern<2>& pattern) {
+  const auto S = direct_spectrum(pattern, FrequencyGrid<2>(256));
+  double e = 0;
+  for (std::size_t i = 0; i < S.grid().size(); ++i) {
+    const auto k = S.grid().frequency(i);
+    if (k[0] != 0 && std::abs(k[0]) < kPixels) e += std::norm(S[i]);
+  }
+  return e;
+}
+
+struct Measured {
+  double mean = 0, variance = 0;  // of the image's mean square error, over realizations
+};
+template <class Scene>
+Measured measured_error(const Scene& f, Design kind) {
+  const ImageSetup<1, 1> setup(kPixels, PixelFilter::box(), {IntegrationWeight::uniform()});
+  constexpr int M = 400;
+  RandomSequence rng(RandomStream(5, 0));
+  std::vector<double> e;
+  for (int r = 0; r < M; ++r) {
+    const Point<2> shift(rng.uniform(), rng.uniform());
+    const auto pattern = patterns::cranley_patterson(design(kind, static_cast<std::uint64_t>(r)), shift);
+    e.push_back(image_spectrum<1>(error_image(f, pattern, setup), kPixels).energy());
+  }
+  Measured m;
+  for (double v : e) m.mean += v / M;
+  for (double v : e) m.variance += (v - m.mean) * (v - m.mean) / (M - 1) / M;  // of the mean
+  return m;
+}
+
+template <class Scene>
+double predicted_error(const Scene& f, Design kind) {
+  const ImageSetup<1, 1> setup(kPixels, PixelFilter::box(), {IntegrationWeight::uniform()});
+  double sum = 0;
+  for (std::uint64_t r = 0; r < 4; ++r)
+    sum += expected_error_spectrum(f, design(kind, 1000 + r), setup, 2, {64, 8}).energy / 4;
+  return sum;
+}
+
+}  // namespace
+
+TEST_CASE("structured error: only the aliases inside the window count, not Mitchell's cylinder", "[image][structure]") {
+  // The cylinder is exactly empty for `cylinder` and full for `window` (fuller than for
+  // `inside`); yet `window`'s image L2 error is within 25% of `cylinder`'s and
+  // `inside`'s is over four times theirs, measured (one-sided tests on the difference of
+  // means over 400 shifted realizations each, z = 3.09 at α = 10^-3) and predicted without
+  // rendering (expected_error_spectrum, the same ranking).
+  const double rounding = 1e-20;
+  CHECK(cylinder_energy(design(Design::cylinder, 3)) <= rounding);
+  const double window_cylinder = cylinder_energy(design(Design::window, 3));
+  const double inside_cylinder = cylinder_energy(design(Design::inside, 3));
+  INFO("cylinder energy: window " << window_cylinder << ", inside " << inside_cylinder);
+  CHECK(window_cylinder > inside_cylinder);
+  auto check = [&](const auto& f, const char* scene) {
+    const auto c = measured_error(f, Design::cylinder), w = measured_error(f, Design::window),
+               i = measured_error(f, Design::inside);
+    const double pc = predicted_error(f, Design::cylinder), pw = predicted_error(f, Design::window),
+                 pi = predicted_error(f, Design::inside);
+    INFO(scene << ": measured cylinder " << c.mean << ", window " << w.mean << ", inside " << i.mean
+               << "; predicted " << pc << ", " << pw << ", " << pi);
+    CHECK(w.mean - 1.25 * c.mean < -3.09 * std::sqrt(w.variance + 1.25 * 1.25 * c.variance));
+    CHECK(i.mean - 4.0 * w.mean > 3.09 * std::sqrt(i.variance + 16.0 * w.variance));
+    CHECK(pw < 1.25 * pc);
+    CHECK(pi > 4.0 * pw);
+  };
+  check(moving_edge<1>({1}, 0.3, 0.25), "motion blur");
+  check(soft_shadow<1>({2}, 0.3, 0.3, 0.15), "soft shadow");
 }
