@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <freqmc/image/error_analysis.hpp>
+#include <freqmc/image/image_sweep.hpp>
 #include <freqmc/image/prediction.hpp>
 #include <freqmc/patterns/randomize.hpp>
 #include <freqmc/spectrum/direct.hpp>
@@ -16,6 +17,7 @@
 #include <freqmc/image/render.hpp>
 #include <freqmc/image/scene_algebra.hpp>
 #include <freqmc/patterns/sobol.hpp>
+#include <freqmc/samplers/poisson.hpp>
 #include <freqmc/samplers/sobol.hpp>
 #include <freqmc/samplers/zorder.hpp>
 
@@ -252,4 +254,54 @@ TEST_CASE("structured error: only the aliases inside the window count, not Mitch
   };
   check(moving_edge<1>({1}, 0.3, 0.25), "motion blur");
   check(soft_shadow<1>({2}, 0.3, 0.3, 0.15), "soft shadow");
+}
+
+TEST_CASE("image sweeps: the image L2 error against samples per pixel, sharded and fitted", "[image][sweep]") {
+  // Random per-pixel sampling has independent pixel errors of variance σ_j²/N, so the mean
+  // image MSE is exactly c/N: its fitted rate's 99.9% interval must hold 1. Per-pixel
+  // Sobol' and z-order stratify the pixel position (dimensions 0 and 1) but draw time from
+  // the next pair, shuffled apart (Burley's padding): on a scene whose motion couples
+  // position and time the pairing is random, so their rate is 1 too (the 99.9% interval
+  // holds it) and what they gain is the constant: below random's at N = 256 (one-sided
+  // test on the difference of the means over 48 realizations, z = 3.09, α = 10^-3). Two
+  // shards of the realizations merge to the bits of one run.
+  const std::int64_t pixels = 8;
+  const ImageSetup<2, 1> setup(pixels, PixelFilter::box(), {IntegrationWeight::uniform()});
+  std::vector<SweepSampler<3>> samplers = {
+      image_sweep_sampler<2, 1>("random", [](std::size_t, std::uint64_t r) { return samplers::PoissonSampler(r); }, pixels),
+      image_sweep_sampler<2, 1>(
+          "sobol scramble", [](std::size_t, std::uint64_t r) { return samplers::SobolSampler(r); }, pixels),
+      image_sweep_sampler<2, 1>(
+          "z-order",
+          [](std::size_t N, std::uint64_t r) {
+            return samplers::ZOrder(samplers::SobolSampler(r), static_cast<std::uint32_t>(N), r);
+          },
+          pixels)};
+  const std::vector<SweepIntegrand<3>> scenes = {image_sweep_scene("moving edge", scene(), setup)};
+  const std::vector<std::size_t> Ns = {1, 2, 4, 8, 16, 32, 64, 128, 256};
+  const SweepResult whole = run_sweep(samplers, scenes, Ns, 0, 48);
+  SweepResult sharded = run_sweep(samplers, scenes, Ns, 0, 20);
+  sharded.merge(run_sweep(samplers, scenes, Ns, 20, 28));
+  REQUIRE(sharded.cells.size() == whole.cells.size());
+  for (std::size_t c = 0; c < whole.cells.size(); ++c) CHECK(sharded.cells[c].errors == whole.cells[c].errors);
+
+  const RateFit random = image_error_rate(whole, "random", "moving edge", 1, 0.999);
+  const RateFit sobol = image_error_rate(whole, "sobol scramble", "moving edge", 16, 0.999);
+  const RateFit zorder = image_error_rate(whole, "z-order", "moving edge", 16, 0.999);
+  INFO("rates of the image MSE: random " << random.alpha << " ± " << random.alpha_error << ", Sobol' "
+                                         << sobol.alpha << " ± " << sobol.alpha_error << ", z-order " << zorder.alpha
+                                         << " ± " << zorder.alpha_error);
+  CHECK(random.contains(1.0));
+  CHECK(sobol.contains(1.0));
+  CHECK(zorder.contains(1.0));
+  const SweepCell* r256 = whole.find("random", "moving edge", 256);
+  REQUIRE(r256 != nullptr);
+  for (const char* name : {"sobol scramble", "z-order"}) {
+    const SweepCell* c = whole.find(name, "moving edge", 256);
+    REQUIRE(c != nullptr);
+    INFO(name << ": MSE at 256 spp " << c->mse() << " against random's " << r256->mse());
+    CHECK(c->mse() - 0.8 * r256->mse() <
+          -3.09 * std::hypot(c->mse_standard_error(), 0.8 * r256->mse_standard_error()));
+  }
+  CHECK_THROWS_WITH(image_error_rate(whole, "halton", "moving edge"), Catch::Matchers::Contains("no cell"));
 }

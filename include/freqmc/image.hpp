@@ -19,6 +19,7 @@
 //   image/support_spectrum.hpp the pattern's spectrum on a scene's support, as one GEMM
 //   image/prediction.hpp      the error image's spectrum from Ŝ and f̂ (eq. 23), Parseval,
 //                             and its expectation over a random shift
+//   image/image_sweep.hpp     pixels × time sweeps through the sweep runner, and their rates
 //   image/pixel_variance.hpp  one pixel's expected squared error on a scene's support, where
 //                             the frequency cube cannot be held (5-D)
 #pragma once
@@ -29,6 +30,7 @@
 #include "freqmc/image/image_pattern.hpp"
 #include "freqmc/image/image_setup.hpp"
 #include "freqmc/image/image_spectrum.hpp"
+#include "freqmc/image/image_sweep.hpp"
 #include "freqmc/image/moving_box.hpp"
 #include "freqmc/image/moving_texture.hpp"
 #include "freqmc/image/pixel_variance.hpp"
