@@ -20,6 +20,7 @@
 #include <freqmc/fft.hpp>
 #include <freqmc/analysis/convergence.hpp>
 #include <freqmc/freqmc.hpp>
+#include <freqmc/image/image_sweep.hpp>
 #include <freqmc/integrands/random_families.hpp>
 #include <freqmc/patterns/blue_noise.hpp>
 #if defined(FREQMC_HAVE_FFTW)
@@ -48,9 +49,11 @@ std::vector<std::uint64_t> powers_of_two(int from, int to, int step = 1) {
 }
 
 // One sweep of a sampler over a family; the whole sweep is one benchmark iteration.
+// An image sweep (image/image_sweep.hpp: N samples per pixel, the image's RMS error) has
+// no signed error: its var@N is the mean image MSE, and its rate that MSE's.
 template <int Dim>
 void rates(benchmark::State& state, SweepSampler<Dim> sampler, SweepIntegrand<Dim> integrand,
-           std::vector<std::uint64_t> Ns) {
+           std::vector<std::uint64_t> Ns, bool image) {
   const std::uint64_t M = realizations();
   SweepResult result;
   for (auto _ : state) result = run_sweep<Dim>({sampler}, {integrand}, Ns, 0, M, stderr);
@@ -58,14 +61,15 @@ void rates(benchmark::State& state, SweepSampler<Dim> sampler, SweepIntegrand<Di
   for (const SweepCell& c : result.cells) {
     const RunningMoments m = c.moments();
     const std::string at = "@" + std::to_string(c.N);
-    state.counters["var" + at] = m.variance();
-    state.counters["var_se" + at] = m.variance_standard_error();
+    state.counters["var" + at] = image ? c.mse() : m.variance();
+    state.counters["var_se" + at] = image ? c.mse_standard_error() : m.variance_standard_error();
     state.counters["mse" + at] = c.mse();
     state.counters["sec" + at] = c.seconds / static_cast<double>(c.errors.size());
     points += c.N * c.errors.size();
   }
   try {
-    const RateFit fit = result.rate(sampler.name, integrand.name, 256);
+    const RateFit fit = image ? image_error_rate(result, sampler.name, integrand.name, 4)
+                              : result.rate(sampler.name, integrand.name, 256);
     state.counters["alpha"] = fit.alpha;
     state.counters["alpha_error"] = fit.alpha_error;
     state.counters["chi2_per_dof"] = fit.chi2_per_dof;
@@ -103,15 +107,38 @@ std::vector<Sampler2> samplers() {
 void register_all() {
   for (const Sampler2& s : samplers())
     for (const char* f : {"gaussians", "disks", "half_planes", "ramps"})
-      benchmark::RegisterBenchmark(("rates/" + s.sampler.name + "/" + f).c_str(), rates<2>, s.sampler, family(f), s.Ns)
+      benchmark::RegisterBenchmark(("rates/" + s.sampler.name + "/" + f).c_str(), rates<2>, s.sampler, family(f), s.Ns, false)
           ->Iterations(1)
           ->Unit(benchmark::kMillisecond);
   // 1-D jitter on a smooth function: α = 3.
   const auto smooth = integrands::Gaussian<1>::isotropic(Point<1>(0.4), 0.12);
   benchmark::RegisterBenchmark("rates/jittered_1d/gaussian", rates<1>, sweep_sampler("jittered_1d", patterns::Jittered<1>{1}),
-                               sweep_integrand("gaussian", smooth), powers_of_two(4, 16))
+                               sweep_integrand("gaussian", smooth), powers_of_two(4, 16), false)
       ->Iterations(1)
       ->Unit(benchmark::kMillisecond);
+  // Pixels × time: a bar moving during the shutter over two moving waves, 16² pixels,
+  // 1 to 256 samples per pixel, with each decorrelation of the Sobol' sampler.
+  const ImageSetup<2, 1> setup(16, PixelFilter::box(), {IntegrationWeight::uniform()});
+  const auto scene = scene_sum(moving_box<2>({1, 2}, 0.3, 0.35, 0.4),
+                               MovingTexture<2, 1>(0.3, {{{5, 3}, {2}, 0.15, 0.5}, {{-7, 11}, {-3}, 0.1, 1.0}}));
+  using samplers::Decorrelation;
+  const std::vector<SweepSampler<3>> image_samplers = {
+      image_sweep_sampler<2, 1>("image_random", [](std::size_t, std::uint64_t r) { return samplers::PoissonSampler(r); }, 16),
+      image_sweep_sampler<2, 1>("image_sobol_shared",
+                                [](std::size_t, std::uint64_t r) { return samplers::SobolSampler(r, Decorrelation::shared); }, 16),
+      image_sweep_sampler<2, 1>("image_sobol_scramble", [](std::size_t, std::uint64_t r) { return samplers::SobolSampler(r); }, 16),
+      image_sweep_sampler<2, 1>("image_sobol_shift",
+                                [](std::size_t, std::uint64_t r) { return samplers::SobolSampler(r, Decorrelation::shift); }, 16),
+      image_sweep_sampler<2, 1>("image_zorder",
+                                [](std::size_t N, std::uint64_t r) {
+                                  return samplers::ZOrder(samplers::SobolSampler(r), static_cast<std::uint32_t>(N), r);
+                                },
+                                16)};
+  for (const SweepSampler<3>& s : image_samplers)
+    benchmark::RegisterBenchmark(("rates/" + s.name + "/image_motion_blur").c_str(), rates<3>, s,
+                                 image_sweep_scene("image_motion_blur", scene, setup), powers_of_two(0, 8), true)
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
 }
 
 // N = 2^22 points, M = 64 realizations, random disks.

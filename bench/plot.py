@@ -36,6 +36,8 @@ EXPECTED = {
     ("pmj02", "disks"): 1.5,
     ("pmj02", "half_planes"): 1.5,
     ("poisson_disk", "*"): 1.0,              # tends to 1 (its power is white below ~1/r)
+    # Image sweeps (image MSE against samples per pixel): independent pixels, σ_j²/N.
+    ("image_random", "*"): 1.0,
 }
 
 
@@ -109,9 +111,10 @@ def main():
             if a:
                 n0, v0 = row["N"][len(row["N"]) // 2], row["var"][len(row["N"]) // 2]
                 ax.loglog(row["N"], [v0 * (n / n0) ** -a for n in row["N"]], "--", color=line.get_color(), lw=0.8)
-        ax.set_xlabel("N")
-        ax.set_ylabel("Var[I_N]")
-        ax.set_title(f"variance against N: {family} (dashed: expected rates)")
+        image = family.startswith("image_")
+        ax.set_xlabel("samples per pixel" if image else "N")
+        ax.set_ylabel("image MSE" if image else "Var[I_N]")
+        ax.set_title(f"{'image MSE' if image else 'variance'} against N: {family} (dashed: expected rates)")
         ax.legend(fontsize=7)
         fig.tight_layout()
         fig.savefig(os.path.join(args.out, f"variance_{family}.png"), dpi=120)
