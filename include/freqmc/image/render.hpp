@@ -38,6 +38,13 @@ struct FilterTaps {
 };
 inline FilterTaps filter_taps(const PixelFilter& filter, double u, std::int64_t P) noexcept {
   FilterTaps taps;
+  if (filter.shape() == FilterShape::box) {  // the one pixel that holds u
+    const auto j = static_cast<std::int64_t>(std::floor(u));
+    taps.count = 1;
+    taps.pixel[0] = ((j % P) + P) % P;
+    taps.value[0] = static_cast<double>(P);
+    return taps;
+  }
   const double r = filter.radius();
   const auto first = static_cast<std::int64_t>(std::floor(u - 0.5 - r));
   const auto last = static_cast<std::int64_t>(std::ceil(u - 0.5 + r));
