@@ -280,6 +280,17 @@ TEST_CASE("image error: the pattern's spectrum on the support is the direct sum,
   CHECK(worst > 0);
 }
 
+TEST_CASE("image error: a sample on a pixel's edge belongs to the pixel it starts", "[image][render]") {
+  // The box filter's pixels are the half-open cells [j/P, (j + 1)/P): x = 1/4 of a
+  // 4-pixel scanline is pixel 1's, with the filter's weight P, and nothing is lost.
+  PointMatrix<2> points(2, 2);
+  points << 0.25, 0.0, 0.5, 0.5;
+  const SamplingPattern<2> pattern(points);
+  const ImageSetup<1, 1> setup(4, PixelFilter::box(), {IntegrationWeight::uniform()});
+  const auto image = estimated_image(MovingTexture<1, 1>(1.0, {}), pattern, setup);
+  CHECK(image == std::vector<double>{4 * 0.5, 4 * 0.5, 0.0, 0.0});
+}
+
 TEST_CASE("pixel filter: the Gaussian's spectrum and replica bounds", "[image][filter]") {
   // λ̂(ν) against Gauss–Legendre over its cut [−9.2σ, 9.2σ] (400 nodes: the profile is
   // entire, 10^-15 of its mass is below the rounding), and the replica sums against the
