@@ -36,13 +36,15 @@ inline void write_rgb(const std::string& path, int width, int height, const std:
 inline void write_power_png(const std::string& path, const freqmc::PowerSpectrum<2>& p) {
   const auto K = p.grid().bound();
   const int side = static_cast<int>(2 * K + 1);
-  std::vector<unsigned char> rgb(static_cast<std::size_t>(side) * side * 3);
+  const auto n = static_cast<std::size_t>(side);
+  std::vector<unsigned char> rgb(n * n * 3);
   for (int y = 0; y < side; ++y)
     for (int x = 0; x < side; ++x) {
       const freqmc::Frequency<2> k{x - K, K - y};
       const double v = freqmc::max_norm<2>(k) == 0 ? 1.0 : p(k);
       const auto c = color((std::log10(std::max(v, 1e-300)) + 2.0) / 3.0);
-      std::copy(c.begin(), c.end(), rgb.begin() + 3 * (static_cast<std::size_t>(y) * side + x));
+      const std::size_t at = 3 * (static_cast<std::size_t>(y) * n + static_cast<std::size_t>(x));
+      std::copy(c.begin(), c.end(), rgb.begin() + static_cast<std::ptrdiff_t>(at));
     }
   write_rgb(path, side, side, rgb);
 }
@@ -51,13 +53,15 @@ inline void write_power_png(const std::string& path, const freqmc::PowerSpectrum
 /// white square of `side` pixels, x to the right and y upward.
 template <class Pattern>
 void write_points_png(const std::string& path, const Pattern& pattern, int side = 512) {
-  std::vector<unsigned char> rgb(static_cast<std::size_t>(side) * side * 3, 255);
+  const auto n = static_cast<std::size_t>(side);
+  std::vector<unsigned char> rgb(n * n * 3, 255);
   for (std::size_t i = 0; i < pattern.size(); ++i) {
     const auto p = pattern.point(i);
     const int x = std::min(side - 2, static_cast<int>(p(0) * side)), y = std::min(side - 2, static_cast<int>((1 - p(1)) * side));
     for (int dy = 0; dy < 2; ++dy)
       for (int dx = 0; dx < 2; ++dx)
-        for (int c = 0; c < 3; ++c) rgb[3 * (static_cast<std::size_t>(y + dy) * side + x + dx) + c] = c == 2 ? 120 : 20;
+        for (std::size_t c = 0; c < 3; ++c)
+          rgb[3 * (static_cast<std::size_t>(y + dy) * n + static_cast<std::size_t>(x + dx)) + c] = c == 2 ? 120 : 20;
   }
   write_rgb(path, side, side, rgb);
 }

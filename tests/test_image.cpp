@@ -340,4 +340,9 @@ TEST_CASE("image error: bad input is refused with a clear error", "[image][error
   const ImageSetup<1, 1> setup(4, PixelFilter::tent(), {IntegrationWeight::hat()});
   CHECK_THROWS_WITH(predicted_error_spectrum(scanline_texture(), pattern, setup, -1), Contains("S = -1"));
   CHECK_THROWS_WITH(predicted_error_spectrum(scanline_texture(), pattern, setup, 1, {0, -2}), Contains("R = -2"));
+  // A scene whose support, with the pixel grid's replicas, leaves the range where the
+  // phases are exact.
+  const MovingTexture<1, 1> far(0.0, {{{(std::int64_t{1} << 40) - 2}, {0}, 1.0, 0.0}});
+  CHECK_THROWS_WITH(predicted_error_spectrum(far, pattern, setup, 1), Contains("past the grid's 2^40"));
+  CHECK_THROWS_WITH(expected_error_spectrum(far, pattern, setup, 1), Contains("past the grid's 2^40"));
 }

@@ -267,21 +267,21 @@ TEST_CASE("image sweeps: the image L2 error against samples per pixel, sharded a
   // shards of the realizations merge to the bits of one run.
   const std::int64_t pixels = 8;
   const ImageSetup<2, 1> setup(pixels, PixelFilter::box(), {IntegrationWeight::uniform()});
-  std::vector<SweepSampler<3>> samplers = {
+  const std::vector<SweepSampler<3>> pixel_samplers = {
       image_sweep_sampler<2, 1>("random", [](std::size_t, std::uint64_t r) { return samplers::PoissonSampler(r); }, pixels),
       image_sweep_sampler<2, 1>(
           "sobol scramble", [](std::size_t, std::uint64_t r) { return samplers::SobolSampler(r); }, pixels),
       image_sweep_sampler<2, 1>(
           "z-order",
-          [](std::size_t N, std::uint64_t r) {
-            return samplers::ZOrder(samplers::SobolSampler(r), static_cast<std::uint32_t>(N), r);
+          [](std::size_t spp, std::uint64_t r) {
+            return samplers::ZOrder(samplers::SobolSampler(r), static_cast<std::uint32_t>(spp), r);
           },
           pixels)};
   const std::vector<SweepIntegrand<3>> scenes = {image_sweep_scene("moving edge", scene(), setup)};
   const std::vector<std::size_t> Ns = {1, 2, 4, 8, 16, 32, 64, 128, 256};
-  const SweepResult whole = run_sweep(samplers, scenes, Ns, 0, 48);
-  SweepResult sharded = run_sweep(samplers, scenes, Ns, 0, 20);
-  sharded.merge(run_sweep(samplers, scenes, Ns, 20, 28));
+  const SweepResult whole = run_sweep(pixel_samplers, scenes, Ns, 0, 48);
+  SweepResult sharded = run_sweep(pixel_samplers, scenes, Ns, 0, 20);
+  sharded.merge(run_sweep(pixel_samplers, scenes, Ns, 20, 28));
   REQUIRE(sharded.cells.size() == whole.cells.size());
   for (std::size_t c = 0; c < whole.cells.size(); ++c) CHECK(sharded.cells[c].errors == whole.cells[c].errors);
 
