@@ -11,6 +11,7 @@
 //   bench_image --benchmark_out=image.json --benchmark_out_format=json
 #include <benchmark/benchmark.h>
 #include <freqmc/fft.hpp>
+#include <freqmc/image.hpp>
 
 #include <cmath>
 #include <vector>

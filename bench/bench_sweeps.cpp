@@ -18,9 +18,9 @@
 #include <benchmark/benchmark.h>
 
 #include <freqmc/fft.hpp>
+#include <freqmc/image.hpp>
 #include <freqmc/analysis/convergence.hpp>
 #include <freqmc/freqmc.hpp>
-#include <freqmc/image/image_sweep.hpp>
 #include <freqmc/integrands/random_families.hpp>
 #include <freqmc/patterns/blue_noise.hpp>
 #if defined(FREQMC_HAVE_FFTW)

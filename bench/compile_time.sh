@@ -5,7 +5,8 @@
 # each compiler found (g++, clang++), -std=c++17 -O2.
 #   bench/compile_time.sh            prints a table; exits 0
 # The parts: the samplers alone (what a renderer that only draws includes, no Eigen),
-# freqmc.hpp (everything but FFTW), fft.hpp (with the FFT module).
+# freqmc.hpp (everything but FFTW and the image error), fft.hpp (with the FFT module),
+# image.hpp (freqmc.hpp and the image error of §3).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
@@ -23,6 +24,7 @@ int main() { return static_cast<int>(freqmc::samplers::SobolSampler(1).value(fre
 CPP
 printf '#include <freqmc/freqmc.hpp>\nint main() { return 0; }\n' > "$work/freqmc.cpp"
 printf '#include <freqmc/fft.hpp>\nint main() { return 0; }\n' > "$work/fft.cpp"
+printf '#include <freqmc/image.hpp>\nint main() { return 0; }\n' > "$work/image.cpp"
 
 seconds() {  # compiler, source: the least of 3 runs of user + system time
   local best=""
@@ -38,7 +40,7 @@ printf '%-10s %-10s %10s %14s\n' compiler part seconds "over empty"
 for cxx in g++ clang++; do
   command -v "$cxx" >/dev/null || continue
   empty=$(seconds "$cxx" "$work/empty.cpp")
-  for part in samplers freqmc fft; do
+  for part in samplers freqmc fft image; do
     t=$(seconds "$cxx" "$work/$part.cpp")
     printf '%-10s %-10s %10.2f %14.2f\n' "$cxx" "$part" "$t" "$(awk -v a="$t" -v b="$empty" 'BEGIN { print a - b }')"
   done

@@ -10,7 +10,7 @@
 //   structured_error [OUTPUT_DIR]
 #include "images.hpp"
 
-#include <freqmc/freqmc.hpp>
+#include <freqmc/image.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // freqmc/freqmc.hpp — everything but FFTW: patterns and renderer samplers, the
 // per-pixel query API and its bridge, integrands, exact spectra, the error as aliasing
-// at DC, power spectra, variance, sweeps, the image error (§3). Needs Eigen only; the FFT module is
-// freqmc/fft.hpp.
+// at DC, power spectra, variance, sweeps. Needs Eigen only; the FFT module is
+// freqmc/fft.hpp, and the image error of §3 (pixels × time, lens and light) its own
+// umbrella, freqmc/image.hpp, so that a build that analyses sequences does not compile it.
 #pragma once
 
 #include "freqmc/core/concepts.hpp"
@@ -53,4 +54,3 @@
 #include "freqmc/analysis/sweep.hpp"
 #include "freqmc/analysis/sweep_result.hpp"
 #include "freqmc/analysis/variance.hpp"
-#include "freqmc/image.hpp"

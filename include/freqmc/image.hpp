@@ -24,6 +24,8 @@
 //                             the frequency cube cannot be held (5-D)
 #pragma once
 
+#include "freqmc/freqmc.hpp"
+
 #include "freqmc/image/error_analysis.hpp"
 #include "freqmc/image/filter.hpp"
 #include "freqmc/image/float_image.hpp"

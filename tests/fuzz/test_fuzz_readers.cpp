@@ -5,10 +5,12 @@
 // duplicated keys inserted, spans deleted or doubled, numbers replaced — and each
 // mutant must be refused with freqmc::invalid_argument or read as a valid result that
 // survives its own round trip (fuzz/*_reader.hpp). The seed is fixed, so the run is
-// the same everywhere; a failure prints the mutant.
+// the same everywhere; a failure prints the mutant. Readers: ExpectedPower::load,
+// read_sweep_json, read_pfm.
 #include <catch2/catch.hpp>
 
 #include "expected_power_reader.hpp"
+#include "pfm_reader.hpp"
 #ifdef FREQMC_HAVE_JSON
 #include "sweep_json_reader.hpp"
 #endif
@@ -148,6 +150,27 @@ TEST_CASE("fuzz: ExpectedPower::load refuses or loads every mutant of valid shar
       std::string(1, '\0'), "\xff"};
   mutation_loop("ExpectedPower::load", seeds, tokens, 3000, 0x5eed0001, [](const std::string& s) {
     return fuzz::expected_power(s) > 0;
+  });
+}
+
+TEST_CASE("fuzz: read_pfm refuses or reads every mutant of valid float images", "[fuzz][files]") {
+  const std::string corpus = FREQMC_FUZZ_CORPUS "/pfm/";
+  std::vector<std::string> seeds = {read_file(corpus + "grey_3x2_little.pfm"), read_file(corpus + "rgb_2x2_big.pfm"),
+                                    read_file(corpus + "grey_1x1_spaced.pfm")};
+  freqmc::FloatImage image;  // and one the library writes
+  image.width = 4;
+  image.height = 1;
+  image.data = {1.0f, -2.0f, 0.25f, 8.0f};
+  std::ostringstream written;
+  freqmc::write_pfm(written, image);
+  seeds.push_back(written.str());
+  for (const std::string& s : seeds) REQUIRE(fuzz::pfm(s) == fuzz::PfmOutcome::loaded);
+  const std::vector<std::string> tokens = {
+      "Pf", "PF", "P6", "-1.0", "1.0", "0", "-0", "nan", "inf", "1e999", "999999999", "1000000000", "46341",
+      "4294967297", "-3", " ", "\t", "\n", "\n\n", "\r\n", std::string(1, '\0'), std::string("\x00\x00\xc0\x7f", 4),
+      std::string("\x00\x00\x80\x7f", 4), "\xff\xff\xff\xff", "\x3f\x80\x00\x00"};
+  mutation_loop("read_pfm", seeds, tokens, 4000, 0x5eed0003, [](const std::string& s) {
+    return fuzz::pfm(s) == fuzz::PfmOutcome::loaded;
   });
 }
 

@@ -18,6 +18,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <istream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -67,15 +69,14 @@ inline std::string pfm_token(std::istream& in, const std::string& path, const ch
 
 }  // namespace detail
 
-/// Reads a PFM file (see the file comment).
-/// @param path the file.
-/// @pre the file exists and is a well-formed PFM of finite values (throws
-///      freqmc::invalid_argument naming the file and what is wrong: the magic line, the
-///      size, the scale, a truncated body, a value that is not finite, bytes past the end).
+/// Reads a PFM image from a stream (see the file comment).
+/// @param in the bytes, opened in binary mode.
+/// @param path the name the errors give it (the file's path).
+/// @pre a well-formed PFM of finite values, and nothing after it (throws
+///      freqmc::invalid_argument naming `path` and what is wrong: the magic line, the size,
+///      the scale, a truncated body, a value that is not finite, bytes past the end).
 /// @return the image, rows from the top down.
-inline FloatImage read_pfm(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) detail::fail("cannot open the PFM file ", path);
+inline FloatImage read_pfm(std::istream& in, const std::string& path) {
   FloatImage image;
   const std::string magic = detail::pfm_token(in, path, "magic line");
   if (magic == "Pf")
@@ -103,6 +104,19 @@ inline FloatImage read_pfm(const std::string& path) {
   const std::size_t count = image.width * image.height * image.channels;
   if (count > (std::size_t{1} << 31))
     detail::fail("the PFM file ", path, " says ", image.width, " × ", image.height, ", past 2^31 values");
+  // Where the stream can tell its size, a body too short or too long is refused before the
+  // allocation (a header that lies about the size allocates nothing).
+  const std::streampos body = in.tellg();
+  if (body != std::streampos(-1) && in.seekg(0, std::ios::end)) {
+    const auto available = static_cast<std::uint64_t>(in.tellg() - body);
+    in.seekg(body);
+    if (available < count * sizeof(float))
+      detail::fail("the PFM file ", path, " is truncated: ", available, " bytes of ", count * sizeof(float), " for ",
+                   image.width, " × ", image.height, " × ", image.channels);
+    if (available > count * sizeof(float))
+      detail::fail("the PFM file ", path, " has bytes past its ", count, " values");
+  }
+  in.clear();
   std::vector<float> rows(count);
   in.read(reinterpret_cast<char*>(rows.data()), static_cast<std::streamsize>(count * sizeof(float)));
   if (static_cast<std::size_t>(in.gcount()) != count * sizeof(float))
@@ -129,6 +143,45 @@ inline FloatImage read_pfm(const std::string& path) {
   return image;
 }
 
+/// Reads a PFM file (see the file comment).
+/// @param path the file.
+/// @pre the file exists and is a well-formed PFM of finite values (throws
+///      freqmc::invalid_argument naming the file and what is wrong, as the stream reader).
+/// @return the image, rows from the top down.
+inline FloatImage read_pfm(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) detail::fail("cannot open the PFM file ", path);
+  return read_pfm(in, path);
+}
+
+namespace detail {
+
+/// Refuses an image that is not 1 or 3 channels of width·height·channels values.
+inline void check_float_image(const FloatImage& image) {
+  if (image.channels != 1 && image.channels != 3) fail("a PFM image has 1 or 3 channels, not ", image.channels);
+  if (image.width == 0 || image.height == 0) fail("a PFM image needs at least one pixel");
+  if (image.data.size() != image.width * image.height * image.channels)
+    fail("a ", image.width, " × ", image.height, " × ", image.channels, " image has ",
+         image.width * image.height * image.channels, " values, not ", image.data.size());
+}
+
+}  // namespace detail
+
+/// Writes a PFM image to a stream in the host's byte order.
+/// @param out the stream, opened in binary mode.
+/// @param image the image, rows from the top down.
+/// @pre 1 or 3 channels, width and height ≥ 1, data.size() = width·height·channels
+///      (throws freqmc::invalid_argument).
+inline void write_pfm(std::ostream& out, const FloatImage& image) {
+  detail::check_float_image(image);
+  out << (image.channels == 1 ? "Pf" : "PF") << '\n'
+      << image.width << ' ' << image.height << '\n'
+      << (detail::little_endian_host() ? "-1.0" : "1.0") << '\n';
+  const std::size_t row = image.width * image.channels;
+  for (std::size_t y = image.height; y-- > 0;)
+    out.write(reinterpret_cast<const char*>(image.data.data() + y * row), static_cast<std::streamsize>(row * sizeof(float)));
+}
+
 /// Writes a PFM file in the host's byte order, through a temporary file renamed into
 /// place (no partial file on failure).
 /// @param path the file.
@@ -137,23 +190,12 @@ inline FloatImage read_pfm(const std::string& path) {
 ///      (throws freqmc::invalid_argument); the file can be written (throws
 ///      freqmc::invalid_argument naming it).
 inline void write_pfm(const std::string& path, const FloatImage& image) {
-  if (image.channels != 1 && image.channels != 3)
-    detail::fail("a PFM image has 1 or 3 channels, not ", image.channels);
-  if (image.width == 0 || image.height == 0) detail::fail("a PFM image needs at least one pixel");
-  if (image.data.size() != image.width * image.height * image.channels)
-    detail::fail("a ", image.width, " × ", image.height, " × ", image.channels, " image has ",
-                 image.width * image.height * image.channels, " values, not ", image.data.size());
+  detail::check_float_image(image);
   const std::string temporary = path + ".partial";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) detail::fail("cannot write the PFM file ", temporary);
-    out << (image.channels == 1 ? "Pf" : "PF") << '\n'
-        << image.width << ' ' << image.height << '\n'
-        << (detail::little_endian_host() ? "-1.0" : "1.0") << '\n';
-    const std::size_t row = image.width * image.channels;
-    for (std::size_t y = image.height; y-- > 0;)
-      out.write(reinterpret_cast<const char*>(image.data.data() + y * row),
-                static_cast<std::streamsize>(row * sizeof(float)));
+    write_pfm(out, image);
     out.close();
     if (!out) {
       std::remove(temporary.c_str());

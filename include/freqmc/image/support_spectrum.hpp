@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "freqmc/core/error.hpp"
+#include "freqmc/core/frequency.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/core/phase.hpp"
 #include "freqmc/image/scene.hpp"
