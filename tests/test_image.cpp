@@ -291,6 +291,41 @@ TEST_CASE("image error: a sample on a pixel's edge belongs to the pixel it start
   CHECK(image == std::vector<double>{4 * 0.5, 4 * 0.5, 0.0, 0.0});
 }
 
+namespace {
+// A sampler of another library's style, without pair(): image_pattern must take value().
+struct ValuesOnly {
+  samplers::SobolSampler inner{9};
+  double value(samplers::Pixel p, std::uint32_t i, std::uint32_t d) const { return inner.value(p, i, d); }
+  int index_bits() const { return inner.index_bits(); }
+  std::uint64_t samples_per_pixel() const { return inner.samples_per_pixel(); }
+  std::uint64_t dimensions() const { return inner.dimensions(); }
+};
+}  // namespace
+
+TEST_CASE("image pattern: the joint points are the sampler's values, bit for bit", "[image][pattern]") {
+  // Through pair() (the Sobol' sampler) and through value() alone (ValuesOnly), on the
+  // consecutive dimensions and on dimensions that are not a pair.
+  const std::int64_t P = 5;
+  const std::size_t N = 3;
+  auto check = [&](const auto& sampler, const samplers::Dimensions<3>& dims) {
+    const auto pattern = image_pattern<2, 1>(sampler, P, N, dims);
+    const samplers::SobolSampler reference(9);
+    std::size_t column = 0;
+    for (std::uint32_t y = 0; y < P; ++y)
+      for (std::uint32_t x = 0; x < P; ++x)
+        for (std::uint32_t i = 0; i < N; ++i, ++column) {
+          const auto pixel = samplers::Pixel::at(x, y);
+          const auto point = pattern.point(column);
+          CHECK(point[0] == (x + reference.value(pixel, i, dims[0])) / static_cast<double>(P));
+          CHECK(point[1] == (y + reference.value(pixel, i, dims[1])) / static_cast<double>(P));
+          CHECK(point[2] == reference.value(pixel, i, dims[2]));
+        }
+  };
+  check(samplers::SobolSampler(9), samplers::consecutive_dimensions<3>());
+  check(samplers::SobolSampler(9), samplers::Dimensions<3>{1, 2, 0});
+  check(ValuesOnly{}, samplers::consecutive_dimensions<3>());
+}
+
 TEST_CASE("pixel filter: the Gaussian's spectrum and replica bounds", "[image][filter]") {
   // λ̂(ν) against Gauss–Legendre over its cut [−9.2σ, 9.2σ] (400 nodes: the profile is
   // entire, 10^-15 of its mass is below the rounding), and the replica sums against the

@@ -12,6 +12,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/pattern.hpp"
@@ -20,6 +22,32 @@
 #include "freqmc/samplers/contract.hpp"
 
 namespace freqmc {
+
+namespace detail {
+
+template <class S, class = void>
+struct has_pixel_pair : std::false_type {};
+template <class S>
+struct has_pixel_pair<S, std::void_t<decltype(std::declval<const S&>().pair(samplers::Pixel{}, std::uint32_t{},
+                                                                             std::uint32_t{}))>> : std::true_type {};
+
+/// The sample's position in its pixel, u_a = value(pixel, index, dims[a]): through the
+/// sampler's pair() (bit for bit the two values, one pixel hash instead of two) when it
+/// has one and the two image axes are a dimension pair (2k, 2k + 1).
+template <int ImageDim, class Sampler, class Dims>
+void pixel_position(const Sampler& sampler, samplers::Pixel pixel, std::uint32_t index, const Dims& dims, double* u) {
+  if constexpr (ImageDim == 2 && has_pixel_pair<Sampler>::value) {
+    if (dims[0] % 2 == 0 && dims[1] == dims[0] + 1) {
+      const auto p = sampler.pair(pixel, index, static_cast<std::uint32_t>(dims[0] / 2));
+      u[0] = p.x;
+      u[1] = p.y;
+      return;
+    }
+  }
+  for (int a = 0; a < ImageDim; ++a) u[a] = sampler.value(pixel, index, static_cast<std::uint32_t>(dims[static_cast<std::size_t>(a)]));
+}
+
+}  // namespace detail
 
 /// N samples of every pixel of a P^p image as one pattern over [0, 1)^{p+q} (see the
 /// file comment), pixels j_0 fastest, then samples.
@@ -63,10 +91,11 @@ SamplingPattern<ImageDim + IntegrationDim> image_pattern(
     const std::uint32_t j[2] = {x, y};
     for (std::size_t i = 0; i < samples; ++i, ++column) {
       const auto sample = static_cast<std::uint32_t>(i);
+      double u[std::size_t{ImageDim}];
+      detail::pixel_position<ImageDim>(sampler, pixel, sample, dims, u);
       for (int a = 0; a < ImageDim; ++a) {
-        const double u = sampler.value(pixel, sample, dims[static_cast<std::size_t>(a)]);
         // (j + u)/P can round up to 1 for the last pixel: the largest double below 1 then.
-        const double v = (static_cast<double>(j[a]) + u) / static_cast<double>(P);
+        const double v = (static_cast<double>(j[a]) + u[a]) / static_cast<double>(P);
         points(a, column) = v < 1.0 ? v : below_one;
       }
       for (int b = 0; b < IntegrationDim; ++b)
