@@ -8,6 +8,7 @@
 #include <freqmc/core/gauss_legendre.hpp>
 #include <freqmc/image/image_pattern.hpp>
 #include <freqmc/image/image_spectrum.hpp>
+#include <freqmc/image/moving_box.hpp>
 #include <freqmc/image/moving_texture.hpp>
 #include <freqmc/image/prediction.hpp>
 #include <freqmc/image/render.hpp>
@@ -355,6 +356,25 @@ TEST_CASE("pixel filter: the Gaussian's spectrum and replica bounds", "[image][f
   }
   CHECK(PixelFilter::gaussian(0.5).replica_tail_bound(4) < 1e-30);
   CHECK(PixelFilter::tent().spectrum(0.5) == Approx(4 / (3.14159265358979323846 * 3.14159265358979323846)));
+}
+
+TEST_CASE("image error: the support a scene declares for a stated tolerance", "[image][support]") {
+  // The hat shutter's band R: the least R with F·W_tail(R) ≤ τ, W_tail(R) = 4/(π²(R − 1))
+  // (image/weight.hpp), so the band found leaves out at most τ and one less would not.
+  const auto f = scanline_texture();
+  const ImageSetup<1, 1> hat(16, PixelFilter::tent(), {IntegrationWeight::hat()});
+  for (double tolerance : {0.1, 1e-3, 1e-5}) {
+    const SceneTruncation cut = support_for_tolerance(f, hat, tolerance);
+    INFO("τ " << tolerance << ": R = " << cut.weight_band);
+    CHECK(f.weighted_spectrum(hat, cut).left_out <= tolerance);
+    CHECK(f.weighted_spectrum(hat, {cut.harmonics, cut.weight_band - 1}).left_out > tolerance);
+  }
+  // The uniform shutter needs no band; an edge's spectrum cannot be held to a tolerance.
+  const ImageSetup<1, 1> box(16, PixelFilter::tent(), {IntegrationWeight::uniform()});
+  CHECK(support_for_tolerance(f, box, 1e-9).weight_band == 0);
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_WITH(support_for_tolerance(moving_edge<1>({1}, 0.2, 0.3), hat, 1e-3), Contains("not absolutely summable"));
+  CHECK_THROWS_WITH(support_for_tolerance(f, hat, 0.0), Contains("must be positive"));
 }
 
 TEST_CASE("image error: bad input is refused with a clear error", "[image][errors]") {

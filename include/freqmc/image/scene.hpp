@@ -17,7 +17,9 @@
 // summable, as at an edge).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <complex>
 #include <cstddef>
 #include <cstdint>
@@ -185,5 +187,43 @@ std::vector<double> finite_true_image(const std::vector<SceneFrequency<ImageDim,
 }
 
 }  // namespace detail
+
+/// The least band R whose support leaves out at most `tolerance` of Σ|ĝ| (the scene's
+/// left_out), the harmonics H of `start` kept: the support a scene declares for a stated
+/// tolerance. Found by doubling R, then bisecting (left_out decreases with R).
+/// @tparam Scene a scene of the setup's p and q.
+/// @param scene f.
+/// @param setup the pixels, filter and weights.
+/// @param tolerance the bound asked for on Σ|ĝ| outside the support, > 0.
+/// @param start the truncation to start from (its H is kept, its R is the least tried).
+/// @pre tolerance > 0 and finite; the scene's ĝ absolutely summable, so that some R ≤ 2^20
+///      reaches the tolerance (an edge's is not: throws freqmc::invalid_argument, saying so).
+/// @return the truncation {H, R}.
+template <class Scene, int ImageDim, int IntegrationDim>
+SceneTruncation support_for_tolerance(const Scene& scene, const ImageSetup<ImageDim, IntegrationDim>& setup,
+                                      double tolerance, SceneTruncation start = {}) {
+  detail::check_scene<Scene, ImageDim, IntegrationDim>();
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance))
+    detail::fail("a support's tolerance ", tolerance, " must be positive and finite");
+  detail::check_truncation(start);
+  auto left_out = [&](std::int64_t R) { return scene.weighted_spectrum(setup, {start.harmonics, R}).left_out; };
+  std::int64_t lo = start.weight_band;
+  if (left_out(lo) <= tolerance) return start;
+  if (!std::isfinite(left_out(std::int64_t{1} << 20)))
+    detail::fail("the scene's weighted spectrum is not absolutely summable (an edge's): no support holds what it "
+                 "leaves out to a tolerance; choose its harmonics and band and check the prediction's convergence");
+  std::int64_t hi = std::max<std::int64_t>(1, lo);
+  while (left_out(hi) > tolerance) {
+    lo = hi;
+    if (hi >= (std::int64_t{1} << 20))
+      detail::fail("no band up to 2^20 leaves out at most ", tolerance, " of the scene's spectrum");
+    hi = std::min<std::int64_t>(2 * hi, std::int64_t{1} << 20);
+  }
+  while (hi - lo > 1) {  // left_out(lo) > tolerance ≥ left_out(hi)
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    (left_out(mid) > tolerance ? lo : hi) = mid;
+  }
+  return {start.harmonics, hi};
+}
 
 }  // namespace freqmc
