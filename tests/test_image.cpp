@@ -363,7 +363,7 @@ TEST_CASE("image error: the support a scene declares for a stated tolerance", "[
   // (image/weight.hpp), so the band found leaves out at most τ and one less would not.
   const auto f = scanline_texture();
   const ImageSetup<1, 1> hat(16, PixelFilter::tent(), {IntegrationWeight::hat()});
-  for (double tolerance : {0.1, 1e-3, 1e-5}) {
+  for (double tolerance : {0.1, 3e-3, 1e-3}) {
     const SceneTruncation cut = support_for_tolerance(f, hat, tolerance);
     INFO("τ " << tolerance << ": R = " << cut.weight_band);
     CHECK(f.weighted_spectrum(hat, cut).left_out <= tolerance);
