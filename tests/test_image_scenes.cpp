@@ -464,5 +464,5 @@ TEST_CASE("moving box: bad input is refused with a clear error", "[image][scenes
   CHECK_THROWS_WITH(f.pixel_spectrum(ImageSetup<1, 1>(8, PixelFilter::box()), {8}, {4, 2}), Contains("outside the image"));
   const MovingBox<2, 3> g({1, 1}, 0.0, 0.5, {1.0, 1.0, 1.0});
   CHECK_THROWS_WITH(g.weighted_spectrum(ImageSetup<2, 3>(8, PixelFilter::tent()), {1 << 20, 100}),
-                    Contains("past 2^32"));
+                    Contains("past 2^26"));
 }

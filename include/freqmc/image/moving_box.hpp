@@ -261,7 +261,7 @@ class MovingBox {
   /// ĝ on the support |k| ≤ H, |β_b + k v_b| ≤ R (see the file comment).
   /// @param setup the pixels, filter and weights.
   /// @param cut H and R.
-  /// @pre 0 ≤ H, R ≤ 2^20 and (2H + 1)(2R + 1)^q ≤ 2^32 (throws freqmc::invalid_argument).
+  /// @pre 0 ≤ H, R ≤ 2^20 and (2H + 1)(2R + 1)^q ≤ 2^26 terms (throws freqmc::invalid_argument).
   /// @return the nonzero terms; mass and left_out are infinite (an edge's Σ|ĝ| diverges)
   ///         unless inside = outside.
   WeightedSpectrum<ImageDim, IntegrationDim> weighted_spectrum(const ImageSetup<ImageDim, IntegrationDim>& setup,
@@ -271,7 +271,7 @@ class MovingBox {
       return detail::finite_weighted_spectrum<ImageDim, IntegrationDim>({{{}, {}, outside_}}, setup, cut);
     double count = static_cast<double>(2 * cut.harmonics + 1);
     for (int b = 0; b < IntegrationDim; ++b) count *= static_cast<double>(2 * cut.weight_band + 1);
-    if (count > 4294967296.0) detail::fail("a moving box's support of ", count, " terms is past 2^32");
+    if (count > 67108864.0) detail::fail("a moving box's support of ", count, " terms is past 2^26");
     WeightedSpectrum<ImageDim, IntegrationDim> out;
     out.mass = out.left_out = std::numeric_limits<double>::infinity();
     for (std::int64_t k = -cut.harmonics; k <= cut.harmonics; ++k) {

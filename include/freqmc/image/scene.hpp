@@ -196,8 +196,9 @@ std::vector<double> finite_true_image(const std::vector<SceneFrequency<ImageDim,
 /// @param setup the pixels, filter and weights.
 /// @param tolerance the bound asked for on Σ|ĝ| outside the support, > 0.
 /// @param start the truncation to start from (its H is kept, its R is the least tried).
-/// @pre tolerance > 0 and finite; the scene's ĝ absolutely summable, so that some R ≤ 2^20
-///      reaches the tolerance (an edge's is not: throws freqmc::invalid_argument, saying so).
+/// @pre tolerance > 0 and finite; the scene's ĝ absolutely summable (a finite left_out),
+///      and some R ≤ 2^20 reaching the tolerance (an edge's is not: throws
+///      freqmc::invalid_argument, saying so).
 /// @return the truncation {H, R}.
 template <class Scene, int ImageDim, int IntegrationDim>
 SceneTruncation support_for_tolerance(const Scene& scene, const ImageSetup<ImageDim, IntegrationDim>& setup,
@@ -208,8 +209,9 @@ SceneTruncation support_for_tolerance(const Scene& scene, const ImageSetup<Image
   detail::check_truncation(start);
   auto left_out = [&](std::int64_t R) { return scene.weighted_spectrum(setup, {start.harmonics, R}).left_out; };
   std::int64_t lo = start.weight_band;
-  if (left_out(lo) <= tolerance) return start;
-  if (!std::isfinite(left_out(std::int64_t{1} << 20)))
+  const double first = left_out(lo);
+  if (first <= tolerance) return start;
+  if (!std::isfinite(first))  // no finite bound at one band: the scene's are all infinite
     detail::fail("the scene's weighted spectrum is not absolutely summable (an edge's): no support holds what it "
                  "leaves out to a tolerance; choose its harmonics and band and check the prediction's convergence");
   std::int64_t hi = std::max<std::int64_t>(1, lo);
