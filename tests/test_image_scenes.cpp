@@ -15,6 +15,7 @@
 #include <freqmc/image/prediction.hpp>
 #include <freqmc/image/render.hpp>
 #include <freqmc/image/scene_algebra.hpp>
+#include <freqmc/image/textured_box.hpp>
 #include <freqmc/samplers/poisson.hpp>
 #include <freqmc/samplers/sobol.hpp>
 
@@ -353,6 +354,123 @@ TEST_CASE("scene algebra: a product's spectrum is the scene, a sum's image the s
   CHECK(std::isinf(spectrum.mass));  // the edge's Σ|ĝ| diverges: no bound
 }
 
+namespace {
+
+// The true pixel j of a scanline moving box (n > 0) times cos(2π(m x − e t) + φ), by
+// quadrature that shares nothing with the series: the x-integral over the intervals
+// [(k + s)/n, (k + s + a)/n), s = vt + c, in closed form against the filter (the box's
+// cell, or the Gaussian's erf), and the t-integral by Gauss–Legendre, split where an
+// interval's end crosses the box cell (the integrand is analytic between), 40 nodes a
+// piece; the Gaussian's is analytic in t: 400 nodes. To rounding, ~10^-14.
+double pixel_by_quadrature(std::int64_t n, double c, double a, double v, double inside, double outside, std::int64_t m,
+                           std::int64_t e, double phase, double amplitude, double mean, std::int64_t P, std::int64_t j,
+                           const PixelFilter& filter) {
+  const double xj = (static_cast<double>(j) + 0.5) / static_cast<double>(P), h = 0.5 / static_cast<double>(P);
+  const bool gaussian = filter.shape() == FilterShape::gaussian;
+  const double sigma = filter.sigma() / static_cast<double>(P);
+  // ∫ over [x0, x1] of (mean + amplitude·cos(2π(m x − e t) + φ))·ℓ(x_j − x) dx.
+  auto piece = [&](double x0, double x1, double t) {
+    if (!gaussian) {
+      x0 = std::max(x0, xj - h);
+      x1 = std::min(x1, xj + h);
+      if (x1 <= x0) return 0.0;
+      double r = mean * (x1 - x0);
+      if (m == 0) {
+        r += amplitude * std::cos(phase - 2 * kPi * static_cast<double>(e) * t) * (x1 - x0);
+      } else {
+        const double w = 2 * kPi * static_cast<double>(m), th = phase - 2 * kPi * static_cast<double>(e) * t;
+        r += amplitude * (std::sin(w * x1 + th) - std::sin(w * x0 + th)) / w;
+      }
+      return r * static_cast<double>(P);
+    }
+    // The Gaussian against the value, by Gauss–Legendre in x (the rule made once).
+    static const auto rule = detail::gauss_legendre_rule(64);
+    double r = 0;
+    for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
+      const double x = x0 + (x1 - x0) * rule.nodes[i], z = (x - xj) / sigma;
+      const double g = std::exp(-0.5 * z * z) / (std::sqrt(2 * kPi) * sigma);
+      r += (x1 - x0) * rule.weights[i] * g *
+           (mean + amplitude * std::cos(2 * kPi * (static_cast<double>(m) * x - static_cast<double>(e) * t) + phase));
+    }
+    return r;
+  };
+  // At time t: the value's integral over the cell (or ±12σ for the Gaussian).
+  auto at = [&](double t) {
+    const double lo = gaussian ? xj - 12 * sigma : xj - h, hi = gaussian ? xj + 12 * sigma : xj + h;
+    const double s = v * t + c, nn = static_cast<double>(n);
+    double total = 0;
+    // Outside everywhere, then (inside − outside) on the intervals, each split in
+    // sub-pieces of at most a twentieth of the range for the Gaussian's quadrature.
+    auto span = [&](double x0, double x1, double weight) {
+      const int parts = gaussian ? 24 : 1;
+      for (int p = 0; p < parts; ++p)
+        total += weight * piece(x0 + (x1 - x0) * p / parts, x0 + (x1 - x0) * (p + 1) / parts, t);
+    };
+    span(lo, hi, outside);
+    for (auto k = static_cast<std::int64_t>(std::floor(nn * lo - s)) - 1; k <= static_cast<std::int64_t>(std::ceil(nn * hi - s)) + 1; ++k) {
+      const double x0 = (static_cast<double>(k) + s) / nn, x1 = x0 + a / nn;
+      const double c0 = std::max(x0, lo), c1 = std::min(x1, hi);
+      if (c1 > c0) span(c0, c1, inside - outside);
+    }
+    return total;
+  };
+  // Split t where an interval's end meets the cell's edges: n x_b − k − c = v t.
+  std::vector<double> cuts = {0.0, 1.0};
+  if (!gaussian && v != 0.0)
+    for (double xb : {xj - h, xj + h})
+      for (double offset : {0.0, a})
+        for (std::int64_t k = -64; k <= 64; ++k) {
+          const double t = (static_cast<double>(n) * xb - static_cast<double>(k) - offset - c) / v;
+          if (t > 0 && t < 1) cuts.push_back(t);
+        }
+  std::sort(cuts.begin(), cuts.end());
+  const auto rule = detail::gauss_legendre_rule(gaussian ? 400 : 40);
+  double sum = 0;
+  for (std::size_t p = 0; p + 1 < cuts.size(); ++p)
+    for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
+      const double t = cuts[p] + (cuts[p + 1] - cuts[p]) * rule.nodes[i];
+      sum += (cuts[p + 1] - cuts[p]) * rule.weights[i] * at(t);
+    }
+  return sum;
+}
+
+}  // namespace
+
+TEST_CASE("moving box: under the Gaussian filter, and textured, the series image is the quadrature", "[image][scenes]") {
+  const std::int64_t P = 12;
+  SECTION("the Gaussian filter (σ = 0.6 pixels), an edge alone") {
+    const MovingBox<1, 1> f({2}, 0.15, 0.4, {0.55}, 0.9, 0.2);
+    const ImageSetup<1, 1> setup(P, PixelFilter::gaussian(0.6), {IntegrationWeight::uniform()});
+    const auto image = f.true_image(setup);
+    for (std::int64_t j = 0; j < P; ++j) {
+      const double q = pixel_by_quadrature(2, 0.15, 0.4, 0.55, 0.9, 0.2, 0, 0, 0.0, 0.0, 1.0, P, j, setup.filter());
+      INFO("pixel " << j << ": series " << image[static_cast<std::size_t>(j)] << ", quadrature " << q);
+      CHECK(std::abs(image[static_cast<std::size_t>(j)] - q) <= 1e-12);
+    }
+  }
+  SECTION("a box times a moving wave, box filter") {
+    const MovingBox<1, 1> box({3}, 0.1, 0.3, {0.37}, 1.0, 0.25);
+    const MovingTexture<1, 1> wave(0.5, {{{5}, {2}, 0.4, 0.7}});
+    const auto f = scene_product(box, wave);
+    const ImageSetup<1, 1> setup(P, PixelFilter::box(), {IntegrationWeight::uniform()});
+    const auto image = f.true_image(setup);
+    for (std::int64_t j = 0; j < P; ++j) {
+      const double q = pixel_by_quadrature(3, 0.1, 0.3, 0.37, 1.0, 0.25, 5, 2, 0.7, 0.4, 0.5, P, j, setup.filter());
+      INFO("pixel " << j << ": series " << image[static_cast<std::size_t>(j)] << ", quadrature " << q);
+      CHECK(std::abs(image[static_cast<std::size_t>(j)] - q) <= 1e-12);
+    }
+    const Point<2> y(0.3, 0.6);
+    CHECK(f(y) == box(y) * wave(y));
+  }
+  SECTION("a box times a constant texture is the box spline's image, scaled") {
+    const MovingBox<2, 1> box({1, 2}, 0.2, 0.4, {0.7}, 0.9, 0.1);
+    const ImageSetup<2, 1> setup(16, PixelFilter::tent(), {IntegrationWeight::hat()});
+    const auto scaled = scene_product(box, MovingTexture<2, 1>(0.7, {})).true_image(setup);
+    const auto spline = box.true_image(setup);
+    for (std::size_t j = 0; j < spline.size(); ++j) CHECK(std::abs(scaled[j] - 0.7 * spline[j]) <= 1e-13);
+  }
+}
+
 TEST_CASE("image error: the identity on a moving edge, converging as the support grows", "[image][identity][scenes]") {
   // An edge's ĝ is not absolutely summable: there is no truncation bound, but the
   // predicted spectrum converges to the rendered one as the harmonics H, the window R
@@ -361,6 +479,11 @@ TEST_CASE("image error: the identity on a moving edge, converging as the support
     const ImageSetup<1, 1> setup(8, PixelFilter::tent(), {IntegrationWeight::hat()});
     require_converges(moving_edge<1>({2}, 0.13, 0.45), image_pattern<1, 1>(samplers::SobolSampler(2), 8, 4), setup,
                       {2, {16, 4}}, {16, {512, 32}});
+  }
+  SECTION("a scanline × time, a textured box") {
+    const auto f = scene_product(moving_box<1>({2}, 0.3, 0.35, 0.4), MovingTexture<1, 1>(0.6, {{{5}, {1}, 0.3, 0.5}}));
+    const ImageSetup<1, 1> setup(8, PixelFilter::tent(), {IntegrationWeight::hat()});
+    require_converges(f, image_pattern<1, 1>(samplers::SobolSampler(6), 8, 4), setup, {2, {16, 4}}, {12, {256, 24}});
   }
   SECTION("an image × time, an edge plus a texture") {
     const auto f = scene_sum(moving_edge<2>({1, 1}, 0.3, 0.6),
@@ -454,8 +577,6 @@ TEST_CASE("moving box: bad input is refused with a clear error", "[image][scenes
   CHECK_THROWS_WITH((MovingBox<1, 1>({std::int64_t{1} << 21}, 0.0, 0.5, {1.0})), Contains("past ±2^20"));
   const MovingBox<1, 1> f({1}, 0.0, 0.5, {1e-30});
   CHECK_THROWS_WITH(f.true_image(ImageSetup<1, 1>(64, PixelFilter::tent())), Contains("shears differ too much"));
-  CHECK_THROWS_WITH(moving_edge<1>({1}, 0.0, 0.3).true_image(ImageSetup<1, 1>(8, PixelFilter::gaussian())),
-                    Contains("box or the tent filter"));
   const ImageSetup<1, 1> setup(8, PixelFilter::tent());
   CHECK_THROWS_WITH(f.weighted_spectrum(setup, {-1, 0}), Contains("H = -1"));
   CHECK_THROWS_WITH(f.pixel_spectrum(ImageSetup<1, 1>(8, PixelFilter::tent()), {0}, {4, 2}), Contains("box filter"));

@@ -9,6 +9,7 @@
 //   image/moving_box.hpp      edges sheared along time, a light or the lens: motion blur,
 //                             soft shadow, defocus, with closed-form pixel references
 //   image/scene_algebra.hpp   sums and products of scenes
+//   image/textured_box.hpp    an edge times a texture
 //   image/image_pattern.hpp   a per-pixel sampler's draws over the image as one pattern
 //   image/render.hpp          the estimated, true and error images (eqs. 21, 22)
 //   image/image_spectrum.hpp  an image's spectrum across pixels (its FFT, in freqmc/fft.hpp:
@@ -41,4 +42,5 @@
 #include "freqmc/image/scene.hpp"
 #include "freqmc/image/scene_algebra.hpp"
 #include "freqmc/image/support_spectrum.hpp"
+#include "freqmc/image/textured_box.hpp"
 #include "freqmc/image/weight.hpp"

@@ -304,12 +304,16 @@ class MovingBox {
 
   /// The true image I(x_j), eq. (21), in closed form (the file comment's box spline).
   /// @param setup the pixels, filter and weights.
-  /// @pre the box or the tent filter (the Gaussian's image of an edge has no closed form
-  ///      here), and the shears' condition κ ≤ 2^44 (throws freqmc::invalid_argument).
+  /// Under the Gaussian filter the image is modulated_image()'s series instead.
+  /// @pre the shears' condition κ ≤ 2^44 (throws freqmc::invalid_argument); for the
+  ///      Gaussian, modulated_image()'s preconditions.
   /// @return the P^p pixel values, j_0 fastest.
   std::vector<double> true_image(const ImageSetup<ImageDim, IntegrationDim>& setup) const {
-    if (setup.filter().shape() == FilterShape::gaussian)
-      detail::fail("a moving box's closed-form image needs the box or the tent filter, not the Gaussian");
+    if (setup.filter().shape() == FilterShape::gaussian) {  // no box spline: the series
+      std::vector<double> image;
+      for (const auto& v : modulated_image(setup, {{{}, {}, 1.0}})) image.push_back(v.real());
+      return image;
+    }
     const std::int64_t P = setup.pixels();
     const detail::UniformSumBox box = uniform_sum(setup);
     // The pixel enters s_j only through n·x_j's numerator (pixel_numerator): at most 2P
@@ -327,6 +331,145 @@ class MovingBox {
         if (cached != nullptr) *cached = probability;
       }
       image[index] = outside_ + (inside_ - outside_) * probability;
+    }
+    return image;
+  }
+
+  /// The image of the box times a finite modulation Σ_t c_t e^{2πi(a_t·x + b_t·t)} (a
+  /// texture's terms), I_j = ∫∫ f(x, t) m(x, t) ℓ(x_j − x) w(t) dx dt, by the box's Fourier
+  /// series: with E over the filter's and weights' offsets,
+  ///   I_j = Σ_t c_t Σ_h C_{t,h} e^{2πi(hn + a_t)·x_j},  C_{t,h} = ĝ_w(hn, −b_t) ℓ̂(hn + a_t),
+  /// ĝ_w the box's weighted coefficient (coefficient()). The pixel enters through the
+  /// integers N_j = Σ n_a(2j_a + 1) and A_tj = Σ a_t(2j_a + 1) mod 2P (the half-pixel
+  /// centres), so the series folds h mod 2P and is summed once per class of N_j: cost
+  /// O(terms·(H + P²) + pixels·terms). |h| ≤ H with H doubled until the tail, bounded term
+  /// by term (|ĝ_h| ≤ |Δ|/(π|h|), the filter's and weights' windows by their envelopes
+  /// min(1, 1/(π|ν|)) or its square, the Gaussian's by itself), is below 10^-13 of the
+  /// modulation's mass Σ|c_t|·(|inside| + |outside|).
+  /// @param setup the pixels, filter and weights.
+  /// @param terms the modulation's terms (image part a_t, integration part b_t).
+  /// @pre a tail below the tolerance at some H ≤ 2^24 (throws freqmc::invalid_argument).
+  /// @return the complex images Σ_t (real for a real modulation), j_0 fastest.
+  std::vector<std::complex<double>> modulated_image(const ImageSetup<ImageDim, IntegrationDim>& setup,
+                                                    const std::vector<SceneFrequency<ImageDim, IntegrationDim>>& terms) const {
+    const std::int64_t P = setup.pixels(), period = 2 * P;
+    const double contrast = inside_ - outside_;
+    double mass = 0.0;
+    for (const auto& t : terms) mass += std::abs(t.coefficient);
+    mass *= std::fabs(inside_) + std::fabs(outside_);
+    // The tail's envelope at harmonic h (h > 0; −h is the same bound).
+    auto envelope = [&](double h, const SceneFrequency<ImageDim, IntegrationDim>& t) {
+      double b = std::fabs(contrast) / (detail::pi * h);
+      for (int a = 0; a < ImageDim; ++a) {
+        const double nu = (h * std::fabs(static_cast<double>(n_[static_cast<std::size_t>(a)])) -
+                           std::fabs(static_cast<double>(t.image[static_cast<std::size_t>(a)]))) / static_cast<double>(P);
+        if (n_[static_cast<std::size_t>(a)] == 0 || nu <= 0.0) continue;
+        const PixelFilter& f = setup.filter();
+        if (f.shape() == FilterShape::gaussian) {
+          b *= f.spectrum(nu);
+        } else {
+          const double e = nu > 1.0 / detail::pi ? 1.0 / (detail::pi * nu) : 1.0;
+          b *= f.shape() == FilterShape::tent ? e * e : e;
+        }
+      }
+      for (int c = 0; c < IntegrationDim; ++c) {
+        const double nu = h * std::fabs(v_[static_cast<std::size_t>(c)]) -
+                          std::fabs(static_cast<double>(t.integration[static_cast<std::size_t>(c)]));
+        if (v_[static_cast<std::size_t>(c)] == 0.0 || nu <= 0.0) continue;
+        if (setup.weight(c).shape() == WeightShape::hat) {
+          const double e = nu > 2.0 / detail::pi ? 2.0 / (detail::pi * nu) : 1.0;
+          b *= e * e;
+        } else {
+          b *= nu > 1.0 / detail::pi ? 1.0 / (detail::pi * nu) : 1.0;
+        }
+      }
+      return b;
+    };
+    // γ, the envelope's decay: 1 + one per sheared box or uniform axis, two per tent or hat
+    // one, two for the Gaussian (it decays faster than any power). Past the onset where
+    // every gap exceeds 2/π, envelope(h)·h^γ decreases, so Σ_{h > K} ≤ envelope(K)·K/(γ − 1).
+    double gamma = 1.0;
+    for (int a = 0; a < ImageDim; ++a)
+      if (n_[static_cast<std::size_t>(a)] != 0) gamma += setup.filter().shape() == FilterShape::box ? 1.0 : 2.0;
+    for (int c = 0; c < IntegrationDim; ++c)
+      if (v_[static_cast<std::size_t>(c)] != 0.0) gamma += setup.weight(c).shape() == WeightShape::hat ? 2.0 : 1.0;
+    auto tail = [&](std::int64_t H) {
+      double sum = 0.0;
+      for (const auto& t : terms) {
+        double onset = static_cast<double>(H + 1);
+        for (int a = 0; a < ImageDim; ++a)
+          if (n_[static_cast<std::size_t>(a)] != 0)
+            onset = std::max(onset, std::ceil((std::fabs(static_cast<double>(t.image[static_cast<std::size_t>(a)])) +
+                                               static_cast<double>(P)) /
+                                              std::fabs(static_cast<double>(n_[static_cast<std::size_t>(a)]))));
+        for (int c = 0; c < IntegrationDim; ++c)
+          if (v_[static_cast<std::size_t>(c)] != 0.0)
+            onset = std::max(onset, std::ceil((std::fabs(static_cast<double>(t.integration[static_cast<std::size_t>(c)])) + 1.0) /
+                                              std::fabs(v_[static_cast<std::size_t>(c)])));
+        const double last = onset + 64.0;
+        double s = 0.0;
+        for (double h = static_cast<double>(H + 1); h <= last; h += 1.0) s += envelope(h, t);
+        s += envelope(last, t) * last / (gamma - 1.0);
+        sum += 2.0 * std::abs(t.coefficient) * s;
+      }
+      return sum;
+    };
+    const double tolerance = 1e-13 * std::max(mass, 1e-300);
+    std::int64_t H = 64;
+    while (tail(H) > tolerance) {
+      if (H >= (std::int64_t{1} << 24))
+        detail::fail("a moving box's modulated image needs more than 2^24 harmonics to reach 10^-13 of its mass");
+      H *= 2;
+    }
+    const auto roots = detail::pixel_roots(P);  // e^{−2πi r/(2P)}
+    auto phasor = [&](std::int64_t r) {  // e^{+2πi r/(2P)}, r any integer
+      const std::int64_t m = ((r % period) + period) % period;
+      return std::conj(roots[static_cast<std::size_t>(m)]);
+    };
+    std::int64_t N_shift = 0;  // Σ n_a·(2j_a + 1) = 2 n·j + Σ n_a
+    for (std::int64_t k : n_) N_shift += k;
+    std::vector<std::complex<double>> image(setup.pixel_count(), 0.0);
+    std::vector<std::complex<double>> folded(static_cast<std::size_t>(period));
+    std::vector<std::complex<double>> by_class(static_cast<std::size_t>(period));
+    std::vector<char> known(static_cast<std::size_t>(period));
+    for (const auto& t : terms) {
+      std::fill(folded.begin(), folded.end(), std::complex<double>{});
+      std::array<std::int64_t, std::size_t{IntegrationDim}> beta{};
+      for (int c = 0; c < IntegrationDim; ++c) beta[static_cast<std::size_t>(c)] = -t.integration[static_cast<std::size_t>(c)];
+      std::vector<CompensatedSum> re(static_cast<std::size_t>(period)), im(static_cast<std::size_t>(period));
+      for (std::int64_t h = -H; h <= H; ++h) {
+        std::array<std::int64_t, std::size_t{ImageDim}> m{};
+        for (int a = 0; a < ImageDim; ++a)
+          m[static_cast<std::size_t>(a)] = h * n_[static_cast<std::size_t>(a)] + t.image[static_cast<std::size_t>(a)];
+        const double window = setup.filter_spectrum(m);
+        if (window == 0.0) continue;
+        const std::complex<double> C = t.coefficient * coefficient(setup.weights(), h, beta) * window;
+        const auto r = static_cast<std::size_t>(((h % period) + period) % period);
+        re[r].add(C.real());
+        im[r].add(C.imag());
+      }
+      for (std::size_t r = 0; r < folded.size(); ++r) folded[r] = {re[r].value(), im[r].value()};
+      std::fill(known.begin(), known.end(), 0);
+      for (std::size_t index = 0; index < image.size(); ++index) {
+        const auto j = setup.pixel(index);
+        std::int64_t N = N_shift, A = 0;
+        for (int a = 0; a < ImageDim; ++a) {
+          N += 2 * (n_[static_cast<std::size_t>(a)] % period) * j[static_cast<std::size_t>(a)];
+          A += (t.image[static_cast<std::size_t>(a)] % period) * (2 * j[static_cast<std::size_t>(a)] + 1);
+        }
+        const auto cls = static_cast<std::size_t>(((N % period) + period) % period);
+        if (!known[cls]) {  // F(N) = Σ_r folded[r] e^{2πi rN/(2P)}
+          CompensatedSum fr, fi;
+          for (std::size_t r = 0; r < folded.size(); ++r) {
+            const std::complex<double> v = folded[r] * phasor(static_cast<std::int64_t>(r) * static_cast<std::int64_t>(cls));
+            fr.add(v.real());
+            fi.add(v.imag());
+          }
+          by_class[cls] = {fr.value(), fi.value()};
+          known[cls] = 1;
+        }
+        image[index] += phasor(A) * by_class[cls];
+      }
     }
     return image;
   }

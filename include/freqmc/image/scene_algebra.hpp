@@ -13,6 +13,7 @@
 #include <complex>
 #include <cstddef>
 #include <map>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -37,6 +38,11 @@ std::vector<SceneFrequency<ImageDim, IntegrationDim>> merge_terms(
     if (c != std::complex<double>{}) out.push_back({key.first, key.second, c});
   return out;
 }
+
+template <class S, class = void>
+struct has_spectrum_terms : std::false_type {};
+template <class S>
+struct has_spectrum_terms<S, std::void_t<decltype(std::declval<const S&>().spectrum_terms())>> : std::true_type {};
 
 }  // namespace detail
 
@@ -111,6 +117,9 @@ class SceneSum {
 /// @tparam Second a scene of the same p and q with spectrum_terms().
 template <class First, class Second>
 class SceneProduct {
+  static_assert(detail::has_spectrum_terms<First>::value && detail::has_spectrum_terms<Second>::value,
+                "freqmc: SceneProduct multiplies scenes with finite spectra; an edge times a texture is "
+                "TexturedBox (image/textured_box.hpp, scene_product(box, texture))");
   static_assert(First::image_dimensions == Second::image_dimensions &&
                     First::integration_dimensions == Second::integration_dimensions,
                 "freqmc: the scenes of a product must have the same image and integration axes");
