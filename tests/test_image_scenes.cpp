@@ -16,6 +16,7 @@
 #include <freqmc/image/render.hpp>
 #include <freqmc/image/scene_algebra.hpp>
 #include <freqmc/image/textured_box.hpp>
+#include <freqmc/image/moving_rectangle.hpp>
 #include <freqmc/samplers/poisson.hpp>
 #include <freqmc/samplers/sobol.hpp>
 
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <utility>
 #include <vector>
 
 using namespace freqmc;
@@ -471,6 +473,80 @@ TEST_CASE("moving box: under the Gaussian filter, and textured, the series image
   }
 }
 
+namespace {
+
+// ∫ (o_A + Δ_A p_A(t))(o_B + Δ_B p_B(t)) dt for the box filter and the box shutter, p the
+// share of the pixel's cell on its axis that box i covers at time t, from the intervals
+// [(k + c + vt)/n, (k + c + vt + a)/n) directly; split where an interval's end crosses
+// the cell's edges (the integrand is quadratic between), 8 Gauss–Legendre nodes a piece.
+struct Edge1D {
+  std::int64_t n;
+  double c, a, v, inside, outside;
+};
+double rectangle_by_quadrature(const Edge1D& A, const Edge1D& B, std::int64_t P, std::int64_t jx, std::int64_t jy) {
+  auto share = [&](const Edge1D& e, std::int64_t j, double t) {
+    const double lo = static_cast<double>(j) / static_cast<double>(P), hi = lo + 1.0 / static_cast<double>(P);
+    const double s = e.c + e.v * t, nn = static_cast<double>(e.n);
+    double covered = 0;
+    const double k0 = std::min(nn * lo, nn * hi) - s, k1 = std::max(nn * lo, nn * hi) - s;
+    for (auto k = static_cast<std::int64_t>(std::floor(k0)) - 2; k <= static_cast<std::int64_t>(std::ceil(k1)) + 2; ++k) {
+      const double u0 = (static_cast<double>(k) + s) / nn, u1 = u0 + e.a / nn;  // n < 0 reverses them
+      const double x0 = std::min(u0, u1), x1 = std::max(u0, u1);
+      covered += std::max(0.0, std::min(x1, hi) - std::max(x0, lo));
+    }
+    return e.outside + (e.inside - e.outside) * covered * static_cast<double>(P);
+  };
+  std::vector<double> cuts = {0.0, 1.0};
+  for (const auto& [e, j] : {std::pair<Edge1D, std::int64_t>{A, jx}, std::pair<Edge1D, std::int64_t>{B, jy}})
+    for (double xb : {static_cast<double>(j) / static_cast<double>(P), static_cast<double>(j + 1) / static_cast<double>(P)})
+      for (double edge : {0.0, e.a})
+        for (std::int64_t k = -64; k <= 64; ++k) {
+          const double t = (static_cast<double>(e.n) * xb - static_cast<double>(k) - edge - e.c) / e.v;
+          if (t > 0 && t < 1) cuts.push_back(t);
+        }
+  std::sort(cuts.begin(), cuts.end());
+  static const auto rule = detail::gauss_legendre_rule(8);
+  double sum = 0;
+  for (std::size_t p = 0; p + 1 < cuts.size(); ++p)
+    for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
+      const double t = cuts[p] + (cuts[p + 1] - cuts[p]) * rule.nodes[i];
+      sum += (cuts[p + 1] - cuts[p]) * rule.weights[i] * share(A, jx, t) * share(B, jy, t);
+    }
+  return sum;
+}
+
+}  // namespace
+
+TEST_CASE("moving rectangle: two edges across the two image axes, their exact image", "[image][scenes]") {
+  const Edge1D A{3, 0.1, 0.35, 0.45, 1.0, 0.2}, B{-2, 0.6, 0.5, -0.3, 0.8, 0.1};
+  const MovingBox<2, 1> across_x({A.n, 0}, A.c, A.a, {A.v}, A.inside, A.outside);
+  const MovingBox<2, 1> across_y({0, B.n}, B.c, B.a, {B.v}, B.inside, B.outside);
+  const auto f = scene_product(across_y, across_x);  // either order
+  const std::int64_t P = 10;
+  SECTION("against quadrature of the covered shares, box filter and shutter") {
+    const auto image = f.true_image(ImageSetup<2, 1>(P, PixelFilter::box(), {IntegrationWeight::uniform()}));
+    for (std::int64_t jy = 0; jy < P; ++jy)
+      for (std::int64_t jx = 0; jx < P; ++jx) {
+        const double q = rectangle_by_quadrature(A, B, P, jx, jy);
+        INFO("pixel (" << jx << ", " << jy << ")");
+        CHECK(std::abs(image[static_cast<std::size_t>(jy * P + jx)] - q) <= 1e-13);
+      }
+    const Point<3> y(0.3, 0.7, 0.4);
+    CHECK(f(y) == across_x(y) * across_y(y));
+  }
+  SECTION("a constant second edge leaves the first one's box spline, tent filter and hat shutter") {
+    const MovingBox<2, 1> flat({0, 1}, 0.0, 0.5, {0.2}, 0.7, 0.7);
+    const ImageSetup<2, 1> setup(P, PixelFilter::tent(), {IntegrationWeight::hat()});
+    const auto product = scene_product(across_x, flat).true_image(setup);
+    const auto alone = across_x.true_image(setup);
+    for (std::size_t j = 0; j < alone.size(); ++j) CHECK(std::abs(product[j] - 0.7 * alone[j]) <= 1e-14);
+  }
+  SECTION("edges along the same axis are refused") {
+    CHECK_THROWS_WITH(scene_product(across_x, MovingBox<2, 1>({1, 1}, 0.0, 0.5, {0.2})),
+                      Catch::Matchers::Contains("one across each image axis"));
+  }
+}
+
 TEST_CASE("image error: the identity on a moving edge, converging as the support grows", "[image][identity][scenes]") {
   // An edge's ĝ is not absolutely summable: there is no truncation bound, but the
   // predicted spectrum converges to the rendered one as the harmonics H, the window R
@@ -484,6 +560,11 @@ TEST_CASE("image error: the identity on a moving edge, converging as the support
     const auto f = scene_product(moving_box<1>({2}, 0.3, 0.35, 0.4), MovingTexture<1, 1>(0.6, {{{5}, {1}, 0.3, 0.5}}));
     const ImageSetup<1, 1> setup(8, PixelFilter::tent(), {IntegrationWeight::hat()});
     require_converges(f, image_pattern<1, 1>(samplers::SobolSampler(6), 8, 4), setup, {2, {16, 4}}, {12, {256, 24}});
+  }
+  SECTION("an image × time, a moving rectangle") {
+    const auto f = scene_product(MovingBox<2, 1>({1, 0}, 0.2, 0.4, {0.3}), MovingBox<2, 1>({0, 1}, 0.5, 0.5, {-0.2}));
+    const ImageSetup<2, 1> setup(4, PixelFilter::tent(), {IntegrationWeight::hat()});
+    require_converges(f, image_pattern<2, 1>(samplers::SobolSampler(8), 4, 2), setup, {1, {8, 2}}, {2, {40, 6}});
   }
   SECTION("an image × time, an edge plus a texture") {
     const auto f = scene_sum(moving_edge<2>({1, 1}, 0.3, 0.6),

@@ -10,6 +10,7 @@
 //                             soft shadow, defocus, with closed-form pixel references
 //   image/scene_algebra.hpp   sums and products of scenes
 //   image/textured_box.hpp    an edge times a texture
+//   image/moving_rectangle.hpp an edge times an edge across the other image axis
 //   image/image_pattern.hpp   a per-pixel sampler's draws over the image as one pattern
 //   image/render.hpp          the estimated, true and error images (eqs. 21, 22)
 //   image/image_spectrum.hpp  an image's spectrum across pixels (its FFT, in freqmc/fft.hpp:
@@ -35,6 +36,7 @@
 #include "freqmc/image/image_spectrum.hpp"
 #include "freqmc/image/image_sweep.hpp"
 #include "freqmc/image/moving_box.hpp"
+#include "freqmc/image/moving_rectangle.hpp"
 #include "freqmc/image/moving_texture.hpp"
 #include "freqmc/image/pixel_variance.hpp"
 #include "freqmc/image/prediction.hpp"

@@ -230,15 +230,30 @@ class MovingBox {
                         std::fma(kd, v_[static_cast<std::size_t>(b)], -p);
       window *= weights[static_cast<std::size_t>(b)].transform(nu);
     }
-    if (k == 0) return (outside_ + (inside_ - outside_) * a_) * window;
+    return harmonic(k) * window;
+  }
+
+  /// The profile's Fourier coefficient along n, with its offset: f = Σ_k b_k e^{2πik(n·x − v·t)}.
+  /// @param k the harmonic.
+  /// @return b_0 = outside + (inside − outside)·a, b_k = (inside − outside) ĝ_k e^{−2πikc}.
+  std::complex<double> harmonic(std::int64_t k) const noexcept {
+    if (k == 0) return outside_ + (inside_ - outside_) * a_;
     // ĝ_k e^{−2πikc} = e^{−2πik(a/2 + c)} sin(πka)/(πk), the turns reduced exactly.
     const double kd = static_cast<double>(k);
     double s = 0, cs = 0, sn = 0, cn = 0;
     detail::sincos_turn(-(detail::phase(kd, 0.5 * a_) + detail::phase(kd, c_)), s, cs);
     detail::sincos_turn(detail::phase(kd, 0.5 * a_), sn, cn);  // sin(πka)
     const double magnitude = (inside_ - outside_) * sn / (detail::pi * kd);
-    return std::complex<double>(magnitude * cs, magnitude * s) * window;
+    return {magnitude * cs, magnitude * s};
   }
+  /// @return c.
+  double offset() const noexcept { return c_; }
+  /// @return a.
+  double width() const noexcept { return a_; }
+  /// @return the value in the box.
+  double inside() const noexcept { return inside_; }
+  /// @return the value outside it.
+  double outside() const noexcept { return outside_; }
 
   /// f̂ at an integer frequency (the uniform weights).
   /// @param image m.

@@ -35,6 +35,9 @@ namespace freqmc {
 /// @tparam Texture a scene with spectrum_terms() (MovingTexture, or sums and products of them).
 template <int ImageDim, int IntegrationDim, class Texture>
 class TexturedBox {
+  static_assert(detail::has_spectrum_terms<Texture>::value,
+                "freqmc: a textured box's texture needs a finite spectrum; an edge times an edge is "
+                "MovingRectangle (image/moving_rectangle.hpp)");
   static_assert(Texture::image_dimensions == ImageDim && Texture::integration_dimensions == IntegrationDim,
                 "freqmc: the box and the texture of a product must have the same image and integration axes");
 
