@@ -30,6 +30,9 @@
 // arithmetic: the terms are at most (A/2)^m and the result is divided by m!Πα, so the
 // rounding is at most κ·(m + 2)·2^-100 with κ = A^m/(m!Πα), kept below 2^-53 (an image
 // whose shears differ by more than that is refused rather than given a wrong reference).
+// Under the Gaussian filter, and times a texture (image/textured_box.hpp), the image is the
+// box's Fourier series folded on the pixel grid instead (modulated_image()); one pixel's
+// own spectrum, for its variance (image/pixel_variance.hpp), is pixel_spectrum().
 #pragma once
 
 #include <algorithm>
