@@ -68,7 +68,7 @@ void rates(benchmark::State& state, SweepSampler<Dim> sampler, SweepIntegrand<Di
     points += c.N * c.errors.size();
   }
   try {
-    const RateFit fit = image ? image_error_rate(result, sampler.name, integrand.name, 4)
+    const RateFit fit = image ? result.mse_rate(sampler.name, integrand.name, 4)
                               : result.rate(sampler.name, integrand.name, 256);
     state.counters["alpha"] = fit.alpha;
     state.counters["alpha_error"] = fit.alpha_error;

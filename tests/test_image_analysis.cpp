@@ -105,6 +105,8 @@ TEST_CASE("error analysis: a stripe puts its energy at two frequencies", "[image
       e[static_cast<std::size_t>(y * P + x)] = std::cos(2 * kPi * (5 * cx + 3 * cy) + 0.4);
     }
   const auto a = analyze_error_image<2>(e, P);
+  // The compensated DFT leaves the other frequencies at rounding (~10^-16 of the energy):
+  // 10^-12 bounds every share below with room.
   CHECK(a.strongest_fraction(2) >= 1.0 - 1e-12);
   CHECK(a.strongest_fraction(1) == Approx(0.5).margin(1e-12));
   CHECK(a.low_frequency_fraction(5.8) <= 1e-12);  // |(5, 3)| = √34 ≈ 5.83

@@ -215,6 +215,7 @@ TEST_CASE("moving box: its spectrum is the quadrature of the scene times the wei
         INFO("n " << s.n << ", v " << s.v << ", k " << k << ", β " << beta << ": closed " << closed << ", quadrature "
                   << quadrature);
         CHECK(std::abs(closed - quadrature) <= 1e-12);
+        // spectrum() is the same evaluation at the uniform weights: equal within its ε's.
         if (s.shape == WeightShape::uniform) CHECK(std::abs(f.spectrum({k * s.n}, {beta}) - closed) <= 4 * kEps);
       }
     // Off the multiples of n the scene has no energy (n·x alone enters it).
@@ -310,7 +311,7 @@ TEST_CASE("moving box: the factories' penumbra is a linear ramp of the stated wi
       ++inside;
       const double expected = from + (to - from) * (x(j) - start) / width;
       INFO("pixel " << j << " at " << x(j));
-      CHECK(std::abs(image[j] - expected) <= 16 * kEps);
+      CHECK(std::abs(image[j] - expected) <= 16 * kEps);  // the box spline's last roundings and the ramp's
     }
     CHECK(inside > 50);
   };
@@ -340,19 +341,23 @@ TEST_CASE("scene algebra: a product's spectrum is the scene, a sum's image the s
       series += t.coefficient * std::polar(1.0, 2 * kPi * (static_cast<double>(t.image[0]) * y[0] +
                                                             static_cast<double>(t.image[1]) * y[1] +
                                                             static_cast<double>(t.integration[0]) * y[2]));
-    CHECK(std::abs(series - a(y) * b(y)) <= 1e-14);
+    CHECK(std::abs(series - a(y) * b(y)) <= 1e-14);  // 15 terms below 1, each phase to a few ε
   }
-  // A sum of an edge and a texture: its image is the edge's closed form plus the
-  // texture's series, and its value the sum.
+  // A sum merges the frequencies its scenes share: a wave on the edge's own harmonic
+  // (1, 2) at β = ∓1 (inside the edge's window around −0.7k) and the means meet the
+  // edge's terms there, so the sum has three terms fewer than its parts, and those terms
+  // carry both coefficients.
   const MovingBox<2, 1> edge({1, 2}, 0.2, 0.4, {0.7});
-  const auto sum = scene_sum(edge, a);
-  const ImageSetup<2, 1> setup(8, PixelFilter::tent(), {IntegrationWeight::hat()});
-  const auto image = sum.true_image(setup);
-  const auto e = edge.true_image(setup), t = a.true_image(setup);
-  for (std::size_t j = 0; j < image.size(); ++j) CHECK(image[j] == e[j] + t[j]);
-  const Point<3> y(0.3, 0.6, 0.1);
-  CHECK(sum(y) == edge(y) + a(y));
+  const MovingTexture<2, 1> wave(0.25, {{{1, 2}, {1}, 0.4, 0.3}});
+  const auto sum = scene_sum(edge, wave);
+  const ImageSetup<2, 1> setup(8, PixelFilter::tent(), {IntegrationWeight::uniform()});
+  const auto edge_terms = edge.weighted_spectrum(setup, {8, 4}).terms;
+  const auto wave_terms = wave.weighted_spectrum(setup, {8, 4}).terms;
   const auto spectrum = sum.weighted_spectrum(setup, {8, 4});
+  CHECK(spectrum.terms.size() == edge_terms.size() + wave_terms.size() - 3);
+  for (const auto& term : spectrum.terms)
+    if (term.image == std::array<std::int64_t, 2>{1, 2} && term.integration[0] == -1)
+      CHECK(std::abs(term.coefficient - (edge.coefficient(setup.weights(), 1, {-1}) + std::polar(0.2, 0.3))) <= 4 * kEps);
   CHECK(std::isinf(spectrum.mass));  // the edge's Σ|ĝ| diverges: no bound
 }
 
@@ -469,6 +474,7 @@ TEST_CASE("moving box: under the Gaussian filter, and textured, the series image
     const ImageSetup<2, 1> setup(16, PixelFilter::tent(), {IntegrationWeight::hat()});
     const auto scaled = scene_product(box, MovingTexture<2, 1>(0.7, {})).true_image(setup);
     const auto spline = box.true_image(setup);
+    // The series stops at 10^-13 of the mass (|c|·(|inside| + |outside|) = 0.7); the spline is exact.
     for (std::size_t j = 0; j < spline.size(); ++j) CHECK(std::abs(scaled[j] - 0.7 * spline[j]) <= 1e-13);
   }
 }
@@ -529,7 +535,7 @@ TEST_CASE("moving rectangle: two edges across the two image axes, their exact im
       for (std::int64_t jx = 0; jx < P; ++jx) {
         const double q = rectangle_by_quadrature(A, B, P, jx, jy);
         INFO("pixel (" << jx << ", " << jy << ")");
-        CHECK(std::abs(image[static_cast<std::size_t>(jy * P + jx)] - q) <= 1e-13);
+        CHECK(std::abs(image[static_cast<std::size_t>(jy * P + jx)] - q) <= 1e-13);  // both exact but for rounding
       }
     const Point<3> y(0.3, 0.7, 0.4);
     CHECK(f(y) == across_x(y) * across_y(y));
@@ -539,6 +545,7 @@ TEST_CASE("moving rectangle: two edges across the two image axes, their exact im
     const ImageSetup<2, 1> setup(P, PixelFilter::tent(), {IntegrationWeight::hat()});
     const auto product = scene_product(across_x, flat).true_image(setup);
     const auto alone = across_x.true_image(setup);
+    // A constant 0.7 times the spline's pieces, integrated exactly: rounding alone.
     for (std::size_t j = 0; j < alone.size(); ++j) CHECK(std::abs(product[j] - 0.7 * alone[j]) <= 1e-14);
   }
   SECTION("edges along the same axis are refused") {

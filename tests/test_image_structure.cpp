@@ -285,9 +285,9 @@ TEST_CASE("image sweeps: the image L2 error against samples per pixel, sharded a
   REQUIRE(sharded.cells.size() == whole.cells.size());
   for (std::size_t c = 0; c < whole.cells.size(); ++c) CHECK(sharded.cells[c].errors == whole.cells[c].errors);
 
-  const RateFit random = image_error_rate(whole, "random", "moving edge", 1, 0.999);
-  const RateFit sobol = image_error_rate(whole, "sobol scramble", "moving edge", 16, 0.999);
-  const RateFit zorder = image_error_rate(whole, "z-order", "moving edge", 16, 0.999);
+  const RateFit random = whole.mse_rate("random", "moving edge", 1, 0.999);
+  const RateFit sobol = whole.mse_rate("sobol scramble", "moving edge", 16, 0.999);
+  const RateFit zorder = whole.mse_rate("z-order", "moving edge", 16, 0.999);
   INFO("rates of the image MSE: random " << random.alpha << " ± " << random.alpha_error << ", Sobol' "
                                          << sobol.alpha << " ± " << sobol.alpha_error << ", z-order " << zorder.alpha
                                          << " ± " << zorder.alpha_error);
@@ -303,5 +303,5 @@ TEST_CASE("image sweeps: the image L2 error against samples per pixel, sharded a
     CHECK(c->mse() - 0.8 * r256->mse() <
           -3.09 * std::hypot(c->mse_standard_error(), 0.8 * r256->mse_standard_error()));
   }
-  CHECK_THROWS_WITH(image_error_rate(whole, "halton", "moving edge"), Catch::Matchers::Contains("no cell"));
+  CHECK_THROWS_WITH(whole.mse_rate("halton", "moving edge"), Catch::Matchers::Contains("no cell"));
 }

@@ -199,26 +199,53 @@ class SweepResult {
   ///         confidence) over those cells' moments().
   RateFit rate(const std::string& sampler, const std::string& integrand, std::uint64_t N_min = 0,
                double confidence = 0.95) const {
-    std::vector<double> n, v, se;
-    for (const SweepCell& c : cells)
-      if (c.sampler == sampler && c.integrand == integrand && c.N >= N_min) {
-        const RunningMoments m = c.moments();
-        n.push_back(static_cast<double>(c.N));
-        v.push_back(m.variance());
-        se.push_back(m.variance_standard_error());
-      }
-    if (n.empty()) detail::fail("rate: no cell of sampler \"", sampler, "\" × integrand \"", integrand, "\" at N ≥ ", N_min);
-    try {
-      return fit_rate(n, v, se, confidence);
-    } catch (const invalid_argument& e) {
-      detail::rethrow_with(e, "rate of ", sampler, " × ", integrand);
-    }
+    return fit_cells("rate", sampler, integrand, N_min, confidence, [](const SweepCell& c) {
+      const RunningMoments m = c.moments();
+      return std::pair<double, double>{m.variance(), m.variance_standard_error()};
+    });
+  }
+
+  /// The rate of a pair's mean squared error at N ≥ N_min, mse() ≈ c·N^−α: for errors that
+  /// are not signed, as an image sweep's RMS error (image/image_sweep.hpp), whose mean
+  /// square is the mean image MSE.
+  /// @param sampler the sampler's name.
+  /// @param integrand the integrand's name.
+  /// @param N_min the least N fitted.
+  /// @param confidence the confidence level of α's interval.
+  /// @pre some cell of the pair has N ≥ N_min (throws freqmc::invalid_argument).
+  /// @pre fit_rate()'s preconditions on their mse() and mse_standard_error() (throws
+  ///      freqmc::invalid_argument, naming the pair).
+  /// @return fit_rate(N, mse(), mse_standard_error(), confidence) over those cells.
+  RateFit mse_rate(const std::string& sampler, const std::string& integrand, std::uint64_t N_min = 0,
+                   double confidence = 0.95) const {
+    return fit_cells("mse_rate", sampler, integrand, N_min, confidence, [](const SweepCell& c) {
+      return std::pair<double, double>{c.mse(), c.mse_standard_error()};
+    });
   }
 
   /// Sorts the cells by (sampler, integrand, N).
   void sort() { sort(cells); }
 
  private:
+  // fit_rate over the pair's cells at N ≥ N_min of what `of` takes from each (value, SE).
+  template <class Of>
+  RateFit fit_cells(const char* what, const std::string& sampler, const std::string& integrand, std::uint64_t N_min,
+                    double confidence, Of of) const {
+    std::vector<double> n, v, se;
+    for (const SweepCell& c : cells)
+      if (c.sampler == sampler && c.integrand == integrand && c.N >= N_min) {
+        const auto [value, error] = of(c);
+        n.push_back(static_cast<double>(c.N));
+        v.push_back(value);
+        se.push_back(error);
+      }
+    if (n.empty()) detail::fail(what, ": no cell of sampler \"", sampler, "\" × integrand \"", integrand, "\" at N ≥ ", N_min);
+    try {
+      return fit_rate(n, v, se, confidence);
+    } catch (const invalid_argument& e) {
+      detail::rethrow_with(e, what, " of ", sampler, " × ", integrand);
+    }
+  }
   static void sort(std::vector<SweepCell>& cells) {
     std::sort(cells.begin(), cells.end(), [](const SweepCell& a, const SweepCell& b) {
       return std::tie(a.sampler, a.integrand, a.N) < std::tie(b.sampler, b.integrand, b.N);

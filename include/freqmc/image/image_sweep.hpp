@@ -6,8 +6,8 @@
 // A cell's N is the samples per pixel: draw(N, r) is realization r's image pattern
 // (image/image_pattern.hpp) of a per-pixel sampler made for (N, r), and a scene's "error"
 // is the image's RMS error (P^{-p} Σ_j e_j²)^{1/2}, so that a cell's mse() is the mean
-// image MSE over realizations and image_error_rate() fits its power law in N (the
-// sweep's own rate() fits the variance of signed errors, which an image has not).
+// image MSE over realizations and SweepResult::mse_rate() fits its power law in N (the
+// sweep's rate() fits the variance of signed errors, which an image has not).
 #pragma once
 
 #include <cmath>
@@ -17,7 +17,6 @@
 #include <utility>
 #include <vector>
 
-#include "freqmc/analysis/rate_fit.hpp"
 #include "freqmc/analysis/sweep.hpp"
 #include "freqmc/analysis/sweep_result.hpp"
 #include "freqmc/core/error.hpp"
@@ -65,33 +64,6 @@ SweepIntegrand<ImageDim + IntegrationDim> image_sweep_scene(std::string name, Sc
             for (std::size_t j = 0; j < estimate.size(); ++j) sum += (estimate[j] - truth[j]) * (estimate[j] - truth[j]);
             return std::sqrt(sum / static_cast<double>(estimate.size()));
           }};
-}
-
-/// The power law of the mean image MSE in samples per pixel, MSE ≈ c·N^−α, for a
-/// (sampler, scene) pair of an image sweep, from its cells at N ≥ N_min.
-/// @param result the sweep (run_sweep, or merged shards).
-/// @param sampler the sampler's name.
-/// @param scene the scene's name.
-/// @param N_min the least N fitted.
-/// @param confidence the confidence level of α's interval.
-/// @pre the pair has cells at N ≥ N_min (throws freqmc::invalid_argument), and fit_rate()'s
-///      preconditions on their mse() and mse_standard_error() (throws freqmc::invalid_argument).
-/// @return fit_rate(N, mse, mse standard error, confidence).
-inline RateFit image_error_rate(const SweepResult& result, const std::string& sampler, const std::string& scene,
-                                std::uint64_t N_min = 0, double confidence = 0.95) {
-  std::vector<double> n, v, se;
-  for (const SweepCell& c : result.cells)
-    if (c.sampler == sampler && c.integrand == scene && c.N >= N_min) {
-      n.push_back(static_cast<double>(c.N));
-      v.push_back(c.mse());
-      se.push_back(c.mse_standard_error());
-    }
-  if (n.empty()) detail::fail("image_error_rate: no cell of sampler \"", sampler, "\" × scene \"", scene, "\" at N ≥ ", N_min);
-  try {
-    return fit_rate(n, v, se, confidence);
-  } catch (const invalid_argument& e) {
-    detail::rethrow_with(e, "image_error_rate of ", sampler, " × ", scene);
-  }
 }
 
 }  // namespace freqmc

@@ -287,36 +287,59 @@ class MovingBox {
     detail::check_truncation(cut);
     if (inside_ == outside_)  // a constant: its one term, with the weights' band
       return detail::finite_weighted_spectrum<ImageDim, IntegrationDim>({{{}, {}, outside_}}, setup, cut);
-    double count = static_cast<double>(2 * cut.harmonics + 1);
+    WeightedSpectrum<ImageDim, IntegrationDim> out;
+    out.terms = modulated_spectrum(setup, {{{}, {}, 1.0}}, cut);
+    out.mass = out.left_out = std::numeric_limits<double>::infinity();
+    return out;
+  }
+
+  /// The weighted spectrum of the box times a finite modulation Σ_t c_t e^{2πi(a_t·x + b_t·t)}
+  /// (a texture's terms): each term shifts the box's, ĝ(kn + a_t, β) = c_t ĝ_w(kn, β − b_t),
+  /// kept for |k| ≤ H and |β − b_t + k v| ≤ R per integration axis.
+  /// @param setup the pixels, filter and weights.
+  /// @param terms the modulation's terms.
+  /// @param cut H and R.
+  /// @pre 0 ≤ H, R ≤ 2^20 and terms·(2H + 1)(2R + 1)^q ≤ 2^26 (throws freqmc::invalid_argument).
+  /// @return the nonzero terms (a frequency may appear once per modulation term).
+  std::vector<SceneFrequency<ImageDim, IntegrationDim>> modulated_spectrum(
+      const ImageSetup<ImageDim, IntegrationDim>& setup, const std::vector<SceneFrequency<ImageDim, IntegrationDim>>& terms,
+      const SceneTruncation& cut) const {
+    detail::check_truncation(cut);
+    double count = static_cast<double>(terms.size()) * static_cast<double>(2 * cut.harmonics + 1);
     for (int b = 0; b < IntegrationDim; ++b) count *= static_cast<double>(2 * cut.weight_band + 1);
     if (count > 67108864.0) detail::fail("a moving box's support of ", count, " terms is past 2^26");
-    WeightedSpectrum<ImageDim, IntegrationDim> out;
-    out.mass = out.left_out = std::numeric_limits<double>::infinity();
-    for (std::int64_t k = -cut.harmonics; k <= cut.harmonics; ++k) {
-      std::array<std::int64_t, std::size_t{IntegrationDim}> first{}, last{}, beta{};
-      for (int b = 0; b < IntegrationDim; ++b) {
-        const double centre = -static_cast<double>(k) * v_[static_cast<std::size_t>(b)];
-        first[static_cast<std::size_t>(b)] = static_cast<std::int64_t>(std::ceil(centre - static_cast<double>(cut.weight_band)));
-        last[static_cast<std::size_t>(b)] = static_cast<std::int64_t>(std::floor(centre + static_cast<double>(cut.weight_band)));
-      }
-      beta = first;
-      while (true) {
-        const std::complex<double> g = coefficient(setup.weights(), k, beta);
-        if (g != std::complex<double>{}) {
-          SceneFrequency<ImageDim, IntegrationDim> term{};
-          for (int a = 0; a < ImageDim; ++a) term.image[static_cast<std::size_t>(a)] = k * n_[static_cast<std::size_t>(a)];
-          term.integration = beta;
-          term.coefficient = g;
-          out.terms.push_back(term);
+    std::vector<SceneFrequency<ImageDim, IntegrationDim>> out;
+    for (const auto& t : terms)
+      for (std::int64_t k = -cut.harmonics; k <= cut.harmonics; ++k) {
+        // β − b_t within R of the box's line −k·v.
+        std::array<std::int64_t, std::size_t{IntegrationDim}> first{}, last{}, beta{}, shifted{};
+        for (int b = 0; b < IntegrationDim; ++b) {
+          const double centre = static_cast<double>(t.integration[static_cast<std::size_t>(b)]) -
+                                static_cast<double>(k) * v_[static_cast<std::size_t>(b)];
+          first[static_cast<std::size_t>(b)] = static_cast<std::int64_t>(std::ceil(centre - static_cast<double>(cut.weight_band)));
+          last[static_cast<std::size_t>(b)] = static_cast<std::int64_t>(std::floor(centre + static_cast<double>(cut.weight_band)));
         }
-        int b = 0;
-        for (; b < IntegrationDim; ++b) {
-          if (++beta[static_cast<std::size_t>(b)] <= last[static_cast<std::size_t>(b)]) break;
-          beta[static_cast<std::size_t>(b)] = first[static_cast<std::size_t>(b)];
+        beta = first;
+        while (true) {
+          for (int b = 0; b < IntegrationDim; ++b)
+            shifted[static_cast<std::size_t>(b)] = beta[static_cast<std::size_t>(b)] - t.integration[static_cast<std::size_t>(b)];
+          const std::complex<double> g = t.coefficient * coefficient(setup.weights(), k, shifted);
+          if (g != std::complex<double>{}) {
+            SceneFrequency<ImageDim, IntegrationDim> term{};
+            for (int a = 0; a < ImageDim; ++a)
+              term.image[static_cast<std::size_t>(a)] = k * n_[static_cast<std::size_t>(a)] + t.image[static_cast<std::size_t>(a)];
+            term.integration = beta;
+            term.coefficient = g;
+            out.push_back(term);
+          }
+          int b = 0;
+          for (; b < IntegrationDim; ++b) {
+            if (++beta[static_cast<std::size_t>(b)] <= last[static_cast<std::size_t>(b)]) break;
+            beta[static_cast<std::size_t>(b)] = first[static_cast<std::size_t>(b)];
+          }
+          if (b == IntegrationDim) break;
         }
-        if (b == IntegrationDim) break;
       }
-    }
     return out;
   }
 
@@ -334,14 +357,14 @@ class MovingBox {
     }
     const std::int64_t P = setup.pixels();
     const detail::UniformSumBox box = uniform_sum(setup);
-    // The pixel enters s_j only through n·x_j's numerator (pixel_numerator): at most 2P
+    // The pixel enters s_j only through n·x_j's numerator (detail::pixel_numerator): at most 2P
     // distinct values.
     const std::int64_t period = 2 * P;
     std::vector<double> by_phase(ImageDim == 2 ? static_cast<std::size_t>(period) : 0,
                                  std::numeric_limits<double>::quiet_NaN());
     std::vector<double> image(setup.pixel_count());
     for (std::size_t index = 0; index < image.size(); ++index) {
-      const std::int64_t numerator = pixel_numerator(setup.pixel(index), P);
+      const std::int64_t numerator = detail::pixel_numerator<ImageDim>(n_, setup.pixel(index), P);
       double* cached = ImageDim == 2 ? &by_phase[static_cast<std::size_t>(numerator)] : nullptr;
       double probability = cached != nullptr ? *cached : std::numeric_limits<double>::quiet_NaN();
       if (std::isnan(probability)) {
@@ -444,8 +467,6 @@ class MovingBox {
       const std::int64_t m = ((r % period) + period) % period;
       return std::conj(roots[static_cast<std::size_t>(m)]);
     };
-    std::int64_t N_shift = 0;  // Σ n_a·(2j_a + 1) = 2 n·j + Σ n_a
-    for (std::int64_t k : n_) N_shift += k;
     std::vector<std::complex<double>> image(setup.pixel_count(), 0.0);
     std::vector<std::complex<double>> folded(static_cast<std::size_t>(period));
     std::vector<std::complex<double>> by_class(static_cast<std::size_t>(period));
@@ -470,12 +491,8 @@ class MovingBox {
       std::fill(known.begin(), known.end(), 0);
       for (std::size_t index = 0; index < image.size(); ++index) {
         const auto j = setup.pixel(index);
-        std::int64_t N = N_shift, A = 0;
-        for (int a = 0; a < ImageDim; ++a) {
-          N += 2 * (n_[static_cast<std::size_t>(a)] % period) * j[static_cast<std::size_t>(a)];
-          A += (t.image[static_cast<std::size_t>(a)] % period) * (2 * j[static_cast<std::size_t>(a)] + 1);
-        }
-        const auto cls = static_cast<std::size_t>(((N % period) + period) % period);
+        const auto cls = static_cast<std::size_t>(detail::pixel_numerator<ImageDim>(n_, j, P));
+        const std::int64_t A = detail::pixel_numerator<ImageDim>(t.image, j, P);
         if (!known[cls]) {  // F(N) = Σ_r folded[r] e^{2πi rN/(2P)}
           CompensatedSum fr, fi;
           for (std::size_t r = 0; r < folded.size(); ++r) {
@@ -639,7 +656,7 @@ class MovingBox {
     out.coefficient_errors.resize(kept);
     // The mean and the energy from the pixel's box spline.
     std::array<std::int64_t, std::size_t{ImageDim}> j = pixel;
-    const double probability = uniform_sum(setup)(centre(pixel_numerator(j, P), P));
+    const double probability = uniform_sum(setup)(centre(detail::pixel_numerator<ImageDim>(n_, j, P), P));
     out.mean = outside_ + contrast * probability;
     out.energy = outside_ * outside_ + (inside_ * inside_ - outside_ * outside_) * probability;
     return out;
@@ -671,14 +688,6 @@ class MovingBox {
       detail::fail("a moving box's shears differ too much for its closed-form image (condition ", box.condition(),
                    " past 2^44): the image's 1/P and the velocities must be within about 2^44/m! of each other");
     return box;
-  }
-  // Σ_a n_a(2j_a + 1) mod 2P: n·x_j mod 1 times 2P, in integers.
-  std::int64_t pixel_numerator(const std::array<std::int64_t, std::size_t{ImageDim}>& j, std::int64_t P) const noexcept {
-    const std::int64_t period = 2 * P;
-    std::int64_t numerator = 0;
-    for (int a = 0; a < ImageDim; ++a)
-      numerator = (numerator + (n_[static_cast<std::size_t>(a)] % period) * (2 * j[static_cast<std::size_t>(a)] + 1)) % period;
-    return numerator < 0 ? numerator + period : numerator;
   }
   // s_j = n·x_j − v·½ − c in double-double.
   detail::DoubleDouble centre(std::int64_t numerator, std::int64_t P) const noexcept {

@@ -137,9 +137,7 @@ class MovingRectangle {
     std::vector<double> corners;  // where the spline's pieces meet, relative to its centre
     double centre(std::int64_t j, std::int64_t P) const {  // s at t = 0 for pixel j
       const std::int64_t n = box->direction()[static_cast<std::size_t>(image_axis)];
-      const std::int64_t period = 2 * P;
-      const std::int64_t numerator = (((n % period) * (2 * j + 1)) % period + period) % period;
-      return static_cast<double>(numerator) / static_cast<double>(period) - box->offset();
+      return detail::pixel_turn<1>({n}, {j}, P) - box->offset();
     }
     double value(double centre_at_zero, double t) const {
       const double v = box->velocity()[0];

@@ -144,19 +144,25 @@ WeightedSpectrum<ImageDim, IntegrationDim> finite_weighted_spectrum(
   return out;
 }
 
-/// The turn a·x_j mod 1 of pixel j, Σ_a a_a(2j_a + 1)/(2P) mod 1, in integers reduced
-/// mod 2P (exact for any |a| < 2^40 and P ≤ 2^24), then divided by 2P (one rounding).
+/// Σ_a a_a(2j_a + 1) mod 2P in [0, 2P): a·x_j mod 1 times 2P for the half-pixel centres
+/// x_j = (j + ½)/P, exact in integers for any |a| < 2^40 and P ≤ 2^24.
 template <int ImageDim>
-double pixel_turn(const std::array<std::int64_t, std::size_t{ImageDim}>& a,
-                  const std::array<std::int64_t, std::size_t{ImageDim}>& j, std::int64_t P) noexcept {
+std::int64_t pixel_numerator(const std::array<std::int64_t, std::size_t{ImageDim}>& a,
+                             const std::array<std::int64_t, std::size_t{ImageDim}>& j, std::int64_t P) noexcept {
   const std::int64_t period = 2 * P;
   std::int64_t sum = 0;
   for (int d = 0; d < ImageDim; ++d) {
     const std::int64_t r = a[static_cast<std::size_t>(d)] % period;  // |r| < 2P ≤ 2^25
     sum = (sum + r * (2 * j[static_cast<std::size_t>(d)] + 1)) % period;
   }
-  if (sum < 0) sum += period;
-  return static_cast<double>(sum) / static_cast<double>(period);  // the integers exact, the quotient rounded once
+  return sum < 0 ? sum + period : sum;
+}
+
+/// The turn a·x_j mod 1 of pixel j: pixel_numerator()/(2P), one rounding.
+template <int ImageDim>
+double pixel_turn(const std::array<std::int64_t, std::size_t{ImageDim}>& a,
+                  const std::array<std::int64_t, std::size_t{ImageDim}>& j, std::int64_t P) noexcept {
+  return static_cast<double>(pixel_numerator<ImageDim>(a, j, P)) / static_cast<double>(2 * P);
 }
 
 /// The true image (21) of a scene with a finite spectrum:

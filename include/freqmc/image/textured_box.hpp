@@ -3,12 +3,11 @@
 // whose inside and outside carry a texture of finite spectrum, f = f_box·f_tex, the
 // product of scene_product(box, texture).
 //
-// Spectrum: the texture's terms shift the box's sheared spectrum, ĝ(a, β) =
-// Σ_t c_t ĝ_box,w(a − a_t, β − b_t) (the weights act once, on the product). The support
-// kept is, per term, the box's |k| ≤ H and |β − b_t + k v| ≤ R; an edge's Σ|ĝ| diverges, so
-// no truncation bound exists (the prediction converges as the support grows).
-// True image: MovingBox::modulated_image(), the box's series folded on the pixel grid,
-// to 10^-13 of the scene's mass.
+// Spectrum: MovingBox::modulated_spectrum(), the texture's terms shifting the box's
+// sheared spectrum, ĝ(a, β) = Σ_t c_t ĝ_box,w(a − a_t, β − b_t) (the weights act once, on
+// the product); an edge's Σ|ĝ| diverges, so no truncation bound exists (the prediction
+// converges as the support grows). True image: MovingBox::modulated_image(), the box's
+// series folded on the pixel grid, to 10^-13 of the scene's mass.
 #pragma once
 
 #include <array>
@@ -74,50 +73,8 @@ class TexturedBox {
   /// @pre 0 ≤ H, R ≤ 2^20 and the support within 2^26 terms (throws freqmc::invalid_argument).
   /// @return the terms merged per frequency; mass and left_out infinite (an edge's).
   WeightedSpectrum<ImageDim, IntegrationDim> weighted_spectrum(const Setup& setup, const SceneTruncation& cut) const {
-    detail::check_truncation(cut);
-    const auto texture = texture_.spectrum_terms();
-    double count = static_cast<double>(texture.size()) * static_cast<double>(2 * cut.harmonics + 1);
-    for (int b = 0; b < IntegrationDim; ++b) count *= static_cast<double>(2 * cut.weight_band + 1);
-    if (count > 67108864.0) detail::fail("a textured box's support of ", count, " terms is past 2^26");
-    std::vector<SceneFrequency<ImageDim, IntegrationDim>> terms;
-    const auto& n = box_.direction();
-    const auto& v = box_.velocity();
-    for (const auto& t : texture)
-      for (std::int64_t k = -cut.harmonics; k <= cut.harmonics; ++k) {
-        // β − b_t within R of the box's line −k·v.
-        std::array<std::int64_t, std::size_t{IntegrationDim}> first{}, last{}, beta{};
-        for (int b = 0; b < IntegrationDim; ++b) {
-          const double centre = static_cast<double>(t.integration[static_cast<std::size_t>(b)]) -
-                                static_cast<double>(k) * v[static_cast<std::size_t>(b)];
-          first[static_cast<std::size_t>(b)] = static_cast<std::int64_t>(std::ceil(centre - static_cast<double>(cut.weight_band)));
-          last[static_cast<std::size_t>(b)] = static_cast<std::int64_t>(std::floor(centre + static_cast<double>(cut.weight_band)));
-        }
-        beta = first;
-        while (true) {
-          std::array<std::int64_t, std::size_t{IntegrationDim}> shifted{};
-          for (int b = 0; b < IntegrationDim; ++b)
-            shifted[static_cast<std::size_t>(b)] =
-                beta[static_cast<std::size_t>(b)] - t.integration[static_cast<std::size_t>(b)];
-          const std::complex<double> c = t.coefficient * box_.coefficient(setup.weights(), k, shifted);
-          if (c != std::complex<double>{}) {
-            SceneFrequency<ImageDim, IntegrationDim> term{};
-            for (int a = 0; a < ImageDim; ++a)
-              term.image[static_cast<std::size_t>(a)] =
-                  k * n[static_cast<std::size_t>(a)] + t.image[static_cast<std::size_t>(a)];
-            term.integration = beta;
-            term.coefficient = c;
-            terms.push_back(term);
-          }
-          int b = 0;
-          for (; b < IntegrationDim; ++b) {
-            if (++beta[static_cast<std::size_t>(b)] <= last[static_cast<std::size_t>(b)]) break;
-            beta[static_cast<std::size_t>(b)] = first[static_cast<std::size_t>(b)];
-          }
-          if (b == IntegrationDim) break;
-        }
-      }
     WeightedSpectrum<ImageDim, IntegrationDim> out;
-    out.terms = detail::merge_terms(terms);
+    out.terms = detail::merge_terms(box_.modulated_spectrum(setup, texture_.spectrum_terms(), cut));
     out.mass = out.left_out = std::numeric_limits<double>::infinity();
     return out;
   }
