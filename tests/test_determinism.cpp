@@ -130,6 +130,13 @@ TEST_CASE("fast spectra are the same bits in every calling context", "[determini
   same_bits_in_every_context("fast 1-D", [&] { return bits_of(plan1(p1)); });
   same_bits_in_every_context("fast 2-D", [&] { return bits_of(plan2(p2)); });
   same_bits_in_every_context("fast 3-D", [&] { return bits_of(plan3(p3)); });
+  // A fine grid of more than 1024 rows: the FFT's column pass through per-thread buffers.
+  typename FastSpectrum<2>::Options coarse;
+  coarse.upsampling = 1.25;
+  const FastSpectrum<2> plan_wide(FrequencyGrid<2>(420), 1e-6, 2000, coarse);
+  REQUIRE(plan_wide.fine_size() > fftw::BatchedRealTransform::kBufferedLength);
+  const auto few = patterns::Poisson<2>{6}(2000, 0);
+  same_bits_in_every_context("fast 2-D, a long column pass", [&] { return bits_of(plan_wide(few)); });
   same_bits_in_every_context("fast_spectrum (cached plans)", [&] { return bits_of(fast_spectrum(p2, FrequencyGrid<2>(33), 1e-7)); });
 }
 

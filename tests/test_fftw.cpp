@@ -184,8 +184,11 @@ TEST_CASE("a batched transform kept to a band gives the whole transform's bits o
   // batches that start elsewhere may get other codelets). Outside it the output is not
   // the transform (checked to differ, so that the test sees the pruning).
   RandomSequence random(RandomStream(9, 0));
-  for (const std::vector<int>& dims : {std::vector<int>{40, 36}, {24, 20, 30}, {17, 16, 9}})
-    for (const int kept : {1, 5, 7}) {
+  // (1100 rows: the column pass goes through a buffer, kBufferedLength; κ = 5 keeps
+  // fewer columns than its batch, κ = 9 a batch and a rest.)
+  for (const std::vector<int>& dims : {std::vector<int>{40, 36}, {24, 20, 30}, {17, 16, 9}, {1100, 30}})
+    for (const int kept : {1, 5, 7, 9}) {
+      if (kept == 9 && dims.back() < 30) continue;  // the band would be everything
       const fftw::BatchedRealTransform whole(dims), band(dims, fftw::Rigor::estimate, kept);
       fftw::AlignedArray<double> x(whole.real_size());
       double mass = 0;
@@ -221,9 +224,13 @@ TEST_CASE("batched real transforms equal the plain plan within rounding", "[fftw
   // Each output of a length-N FFT carries a rounding error of at most about
   // c·log2(N)·u·Σ|x_i| (Higham, "Accuracy and Stability of Numerical Algorithms",
   // §24.1, c small): both transforms within 8·log2(N)·u·Σ|x| of the truth, so of each
-  // other within twice that. Sizes odd and even, not multiples of the batch, 2-D and 3-D.
+  // other within twice that. Sizes odd and even, not multiples of the batch, 2-D and 3-D;
+  // columns longer than kBufferedLength, which go through a buffer (a batch and a rest:
+  // 21 → 11 columns, 8 + 3; 3-D, 5 → 3 × 3 lines, a rest alone).
+  static_assert(fftw::BatchedRealTransform::kBufferedLength < 1030, "the sizes below reach the buffered pass");
   RandomSequence random(RandomStream(8, 0));
-  for (const std::vector<int>& dims : {std::vector<int>{5, 7}, {16, 12}, {33, 40}, {1, 9}, {9, 10, 11}, {12, 12, 12}, {3, 1, 17}}) {
+  for (const std::vector<int>& dims : {std::vector<int>{5, 7}, {16, 12}, {33, 40}, {1, 9}, {9, 10, 11}, {12, 12, 12}, {3, 1, 17},
+                                       {1030, 21}, {1027, 3, 5}, {2048, 16}}) {
     const fftw::BatchedRealTransform batched(dims);
     const auto plain = fftw::plan(fftw::Kind::real_to_complex, dims);
     REQUIRE(batched.real_size() == plain->real_size());

@@ -7,7 +7,7 @@
 // reach (below 2·10^-14 in 1-D to 6·10^-14 in 3-D), and spectrum() then uses the exact
 // evaluator.
 //
-// 1. Spread: b[m] = Σ_i w_i Π_j φ(n x_ij − m_j) on a fine grid of n = σ(2K+1)+ cells per
+// 1. Spread: b[m] = Σ_i w_i Π_j φ(n x_ij − m_j) on a fine grid of n ≥ 2σK cells per
 //    axis, in the torus' own period-1 coordinates (grid position t = x·n, split exactly
 //    by an fma: no radians, no lost digits). φ is the kernel of spectrum/kernel.hpp,
 //    evaluated by fitted polynomials across its W taps in SIMD; W is a template

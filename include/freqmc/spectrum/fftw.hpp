@@ -30,18 +30,24 @@
 #include <complex>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/shared_cache.hpp"
 #include "freqmc/core/frequency.hpp"
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 namespace freqmc {
 
@@ -369,6 +375,15 @@ class BatchedRealTransform {
   /// wider so that each strided step reads a run of kColumnBatch·16 bytes.
   static constexpr int kRowBatch = 8, kColumnBatch = 64;
   /// @}
+  /// @{
+  /// Columns longer than kBufferedLength rows are transformed kBufferedBatch at a time
+  /// in a contiguous buffer (their rows copied in, transformed, copied back): each row
+  /// of a strided column is another page, and beyond about a thousand of them a
+  /// strided batch misses the TLB on every step (2-D, FFTW_ESTIMATE's plans on an AMD
+  /// EPYC: a 2048-row column pass 24.8 ms strided, 10.0 ms buffered; at 1024 rows
+  /// 2.0 against 1.9, at 640 rows 0.67 against 0.95, where strided stays).
+  static constexpr int kBufferedLength = 1024, kBufferedBatch = 8;
+  /// @}
 
   /// Plans the batches (under the planner lock).
   /// With kept = κ > 0 the last pass (along axis 0) runs only on the lines the band
@@ -423,6 +438,10 @@ class BatchedRealTransform {
     columns.length = dims_[0];
     columns.stride = first.out_dist;  // the complex extents after axis 0
     columns.batch = kColumnBatch;
+    if (dims_[0] > kBufferedLength) {
+      columns.buffered = true;
+      columns.batch = kBufferedBatch;
+    }
     // The lines along axis 0: every one, or those of the band (runs of κ + 1 along the
     // last axis, one run per kept axis-1 index in 3-D).
     const std::ptrdiff_t run = kept > 0 && kept + 1 < H ? kept + 1 : H;
@@ -436,7 +455,9 @@ class BatchedRealTransform {
     }
     passes_.push_back(columns);
     try {
-      for (Pass& p : passes_) plan_pass(p, flags, in.data(), reinterpret_cast<double*>(a.data()));
+      AlignedArray<fftw_complex> buffer(static_cast<std::size_t>(dims_[0]) * kBufferedBatch);
+      for (Pass& p : passes_)
+        plan_pass(p, flags, in.data(), reinterpret_cast<double*>(p.buffered ? buffer.data() : a.data()));
     } catch (...) {
       destroy_plans();  // the lock is held: no destructor runs for a half-made object
       throw;
@@ -481,6 +502,7 @@ class BatchedRealTransform {
     bool real = false;
     int real_rank = 1, lengths[2] = {0, 0};  // the real pass: rank-1 rows or rank-2 planes
     int length = 0;                          // a complex pass: the transform's length
+    bool buffered = false;                   // a complex pass: through a buffer of `batch` interleaved lines
     std::ptrdiff_t stride = 1, in_dist = 1, out_dist = 1;
     std::ptrdiff_t batch = kRowBatch;
     /// (first transform, count) runs of the transforms to make, all of one count.
@@ -513,11 +535,15 @@ class BatchedRealTransform {
       const int howmany = static_cast<int>(is_rest ? rest : p.batch);
       if (howmany == 0) continue;
       const std::ptrdiff_t t0 = start + q * p.batch, io = in_offset(p, t0), oo = out_offset(p, t0);
-      const int cls = alignment_class(io, oo);
+      const int cls = p.buffered ? 0 : alignment_class(io, oo);
       if (find(p, is_rest, cls) != nullptr) continue;
       int n[1] = {p.length};
       fftw_plan plan = nullptr;
-      if (p.real)
+      if (p.buffered)  // in place in the buffer `a`: element r of line j at r·batch + j
+        plan = fftw_plan_many_dft(1, n, howmany, reinterpret_cast<fftw_complex*>(a), nullptr, static_cast<int>(p.batch), 1,
+                                  reinterpret_cast<fftw_complex*>(a), nullptr, static_cast<int>(p.batch), 1,
+                                  FFTW_FORWARD, flags);
+      else if (p.real)
         plan = fftw_plan_many_dft_r2c(p.real_rank, p.real_rank == 1 ? p.lengths + 1 : p.lengths, howmany, real + io,
                                       nullptr, 1, static_cast<int>(p.in_dist), reinterpret_cast<fftw_complex*>(a + oo),
                                       nullptr, 1, static_cast<int>(p.out_dist), flags);
@@ -539,6 +565,14 @@ class BatchedRealTransform {
     const auto& runs = p.ranges;
     const std::ptrdiff_t per_run = (runs.front().second + p.batch - 1) / p.batch;  // runs have one length
     const std::ptrdiff_t batches = per_run * static_cast<std::ptrdiff_t>(runs.size());
+    // A buffered pass: one buffer per thread, each a multiple of 64 bytes (so all are
+    // aligned as the plan's was).
+    const auto lines = static_cast<std::size_t>(p.length) * static_cast<std::size_t>(p.batch);
+    int threads = 1;
+#if defined(_OPENMP)
+    if (p.buffered) threads = omp_get_max_threads();
+#endif
+    AlignedArray<std::complex<double>> buffers(p.buffered ? lines * static_cast<std::size_t>(threads) : 0);
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
@@ -547,8 +581,26 @@ class BatchedRealTransform {
       const std::ptrdiff_t t0 = start + q % per_run * p.batch;
       const bool is_rest = t0 + p.batch > start + count;
       const std::ptrdiff_t io = in_offset(p, t0), oo = out_offset(p, t0);
-      const Variant* v = find(p, is_rest, alignment_class(io, oo));
-      if (p.real)
+      const Variant* v = find(p, is_rest, p.buffered ? 0 : alignment_class(io, oo));
+      if (p.buffered) {
+        int me = 0;
+#if defined(_OPENMP)
+        me = omp_get_thread_num();
+#endif
+        std::complex<double>* const buffer = buffers.data() + static_cast<std::size_t>(me) * lines;
+        auto* const from = reinterpret_cast<std::complex<double>*>(source + io);
+        auto* const to = reinterpret_cast<std::complex<double>*>(target + oo);
+        // Whole batches copy a constant size (inlined moves, not a call per line).
+        const auto copy = [&](auto bytes) {
+          for (std::ptrdiff_t r = 0; r < p.length; ++r) std::memcpy(buffer + r * p.batch, from + r * p.stride, bytes);
+          fftw_execute_dft(v->plan, reinterpret_cast<fftw_complex*>(buffer), reinterpret_cast<fftw_complex*>(buffer));
+          for (std::ptrdiff_t r = 0; r < p.length; ++r) std::memcpy(to + r * p.stride, buffer + r * p.batch, bytes);
+        };
+        if (is_rest)
+          copy(static_cast<std::size_t>(start + count - t0) * sizeof(std::complex<double>));
+        else
+          copy(std::integral_constant<std::size_t, kBufferedBatch * sizeof(std::complex<double>)>{});
+      } else if (p.real)
         fftw_execute_dft_r2c(v->plan, source + io, reinterpret_cast<fftw_complex*>(target + oo));
       else
         fftw_execute_dft(v->plan, reinterpret_cast<fftw_complex*>(source + io), reinterpret_cast<fftw_complex*>(target + oo));

@@ -30,7 +30,7 @@ namespace detail {
 struct SpreadParameters {
   SpreadKernel kernel;
   double upsampling = 2.0;   // σ
-  std::int64_t fine = 0;     // cells per axis, n ≥ σ(2K+1)
+  std::int64_t fine = 0;     // cells per axis, n ≥ 2σK (so |k|/n ≤ 1/(2σ), the table's ξ_max)
   double error_bound = 1.0;  // ≥ |Ŝ_fast − Ŝ| / Σ|w_i| (a priori, from kernel_table.hpp)
   double cost = 0.0;         // the cost model's estimate, in nanoseconds
 };
@@ -91,7 +91,10 @@ inline SpreadParameters choose_spread_parameters(int dim, std::int64_t K, std::s
   for (std::size_t s = 0; s < std::size(kUpsampling); ++s) {
     const double sigma = kUpsampling[s];
     if (only_sigma != 0.0 && sigma != only_sigma) continue;
-    const double wanted = std::ceil(sigma * (2.0 * static_cast<double>(K) + 1.0));
+    // The table bounds frequencies up to ξ_max = 1/(2σ) cycles per cell: n ≥ 2σK puts
+    // the band's edge K/n there, and n ≥ 2K + 1 keeps ±K apart. (σ(2K + 1), σ cells more
+    // than needed, made 1025² modes at σ = 2 a 2058² transform where 2048² serves.)
+    const double wanted = std::max(std::ceil(2.0 * sigma * static_cast<double>(K)), 2.0 * static_cast<double>(K) + 1.0);
     if (!(wanted <= static_cast<double>(std::numeric_limits<int>::max() / 2))) continue;
     const std::int64_t n = smooth_size(std::max<std::int64_t>(static_cast<std::int64_t>(wanted), 2 * kMaxWidth));
     if (n > std::numeric_limits<int>::max()) continue;

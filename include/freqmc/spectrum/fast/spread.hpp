@@ -107,24 +107,38 @@ void spread_slab(const SortedPoints<Dim>& pts, std::size_t first, std::size_t la
 }
 
 /// Adds a padded row (P = n + 2H + lanes cells, cell c belonging to (c − H) mod n) into
-/// a row of n cells: three straight runs, no division.
-inline void fold_row(const double* source, std::int64_t P, std::int64_t H, std::int64_t n, double* target) noexcept {
-  for (std::int64_t c = 0; c < H; ++c) target[n - H + c] += source[c];
-  for (std::int64_t c = 0; c < n; ++c) target[c] += source[H + c];
+/// a row of n cells: three straight runs, no division. With `assign` the target's
+/// first terms: its n cells are stored, not added to, and no zeroing pass is needed.
+/// The sums are the same bits either way: a cell's terms are (0 + wrap) + own + tail
+/// when added, own + wrap + tail when assigned, and 0 + x = x, x + y = y + x exactly.
+inline void fold_row(const double* source, std::int64_t P, std::int64_t H, std::int64_t n, double* target,
+                     bool assign) noexcept {
+  if (assign) {
+    std::copy(source + H, source + H + n, target);
+    for (std::int64_t c = 0; c < H; ++c) target[n - H + c] += source[c];
+  } else {
+    for (std::int64_t c = 0; c < H; ++c) target[n - H + c] += source[c];
+    for (std::int64_t c = 0; c < n; ++c) target[c] += source[H + c];
+  }
   for (std::int64_t c = H + n; c < P; ++c) target[c - H - n] += source[c];
 }
 
 /// Adds one row of the last axis of a slab buffer (padded on the other axes) into a
-/// row of the fine grid (n^(Dim−1) cells, axis 0 contiguous).
+/// row of the fine grid (n^(Dim−1) cells, axis 0 contiguous); with `assign`, the row's
+/// first terms (in 3-D each line of the row is assigned by the first padded line that
+/// folds onto it, in the order of the additions: the same bits as zeroing and adding).
 template <int Dim>
-void fold_buffer_row(const double* source, const SpreadLayout<Dim>& layout, double* target) noexcept {
+void fold_buffer_row(const double* source, const SpreadLayout<Dim>& layout, double* target, bool assign) noexcept {
   const std::int64_t n = layout.n, P = layout.padded, H = layout.halo;
   if constexpr (Dim == 2) {
-    fold_row(source, P, H, n, target);
+    fold_row(source, P, H, n, target, assign);
   } else {
     for (std::int64_t c1 = 0; c1 < P; ++c1) {
       const std::int64_t m1 = c1 < H ? n - H + c1 : c1 < H + n ? c1 - H : c1 - H - n;
-      fold_row(source + c1 * P, P, H, n, target + m1 * n);
+      // Line m1 ≥ n − H is first reached from c1 = m1 − n + H < H, the others from their
+      // own c1 = m1 + H.
+      const bool first = assign && (c1 < H || (c1 < H + n && m1 < n - H));
+      fold_row(source + c1 * P, P, H, n, target + m1 * n, first);
     }
   }
 }
@@ -168,12 +182,15 @@ void fold_all(const std::vector<SlabBuffers>& buffers, const SpreadLayout<Dim>& 
 #endif
     for (std::int64_t r = 0; r < n; ++r) {
       double* const target = grid + r * grid_row;
-      std::fill(target, target + grid_row, 0.0);
+      bool first = true;  // the row's first terms are stored: no zeroing pass
       for (std::int64_t s = 0; s < slabs; ++s) {
         const std::int64_t row0 = slab_first_row(s), rows = layout.slab_rows(s);
-        for (std::int64_t j = ((r - row0) % n + n) % n; j < rows; j += n)
-          fold_buffer_row<Dim>(buffers[static_cast<std::size_t>(s)].sum.data() + j * cells, layout, target);
+        for (std::int64_t j = ((r - row0) % n + n) % n; j < rows; j += n) {
+          fold_buffer_row<Dim>(buffers[static_cast<std::size_t>(s)].sum.data() + j * cells, layout, target, first);
+          first = false;
+        }
       }
+      if (first) std::fill(target, target + grid_row, 0.0);  // (the slabs cover every row)
     }
   }
 }
