@@ -488,6 +488,79 @@ TEST_CASE("fast_spectrum caches its plans until cleared", "[fast]") {
   }
 }
 
+namespace {
+
+/// N points within ±0.02 of the seam on every axis (as bench/compare_nufft.py's "seam"
+/// class): all of them in the first and last rows of the fine grid.
+template <int Dim>
+SamplingPattern<Dim> seam_band(std::size_t N, std::uint64_t seed) {
+  const RandomStream s(seed, 0, Dim);
+  PointMatrix<Dim> x(Dim, static_cast<Eigen::Index>(N));
+  Eigen::VectorXd w(static_cast<Eigen::Index>(N));
+  for (std::size_t i = 0; i < N; ++i) {
+    for (int j = 0; j < Dim; ++j) {
+      const double v = 0.04 * s.uniform(i * Dim + static_cast<std::size_t>(j)) - 0.02;
+      x(j, static_cast<Eigen::Index>(i)) = v < 0.0 ? std::min(1.0 + v, detail::kBelowOne) : v;
+    }
+    w[static_cast<Eigen::Index>(i)] = s.uniform(N * Dim + i) - 0.35;
+  }
+  return SamplingPattern<Dim>(std::move(x), std::move(w));
+}
+
+}  // namespace
+
+TEST_CASE("slabs share the spreading work where points crowd the seam", "[fast][balance]") {
+  // SpreadLayout::balance closes slab s at the first row group where the work so far
+  // reaches s/S of the total, so a slab holds less than total/S plus one group's work
+  // (clamps aside, which this input does not reach). Equal rows, as before balancing,
+  // put the band's points into the first and last slabs only; balanced, its few row
+  // groups (about 40 rows) go to slabs of their own.
+  const auto p = seam_band<2>(200000, 3);
+  const FastSpectrum<2> plan(FrequencyGrid<2>(256), 1e-9, p.size());
+  detail::SpreadLayout<2> layout(plan.fine_size(), plan.width(), (plan.width() + 3) / 4 * 4);
+  const detail::SpreadLayout<2> equal = layout;
+  detail::SortedPoints<2> sorted;
+  detail::sort_by_bucket<2>(detail::as_view(p), detail::WeightScale(detail::as_view(p)), layout, sorted);
+  layout.balance(sorted.bucket_start);
+  REQUIRE(layout.slabs > 4);
+  double quads = std::ceil(plan.width() / 4.0) * plan.width();
+  const double cell_work = static_cast<double>(detail::SpreadLayout<2>::rows_per_bucket * layout.row_cells()) / 8.0;
+  auto work = [&](std::int64_t b0, std::int64_t b1) {  // of buckets [b0, b1), whole row groups
+    return static_cast<double>(sorted.bucket_start[static_cast<std::size_t>(b1)] - sorted.bucket_start[static_cast<std::size_t>(b0)]) * quads +
+           cell_work * static_cast<double>((b1 - b0) / layout.sub_buckets);
+  };
+  double total = 0.0, largest_group = 0.0;
+  for (std::int64_t g = 0; g < layout.groups; ++g) {
+    const double w = work(g * layout.sub_buckets, (g + 1) * layout.sub_buckets);
+    total += w;
+    largest_group = std::max(largest_group, w);
+  }
+  double balanced = 0.0, before = 0.0;
+  std::int64_t rows = 0;
+  CHECK(layout.slab_first_bucket(0) == 0);
+  CHECK(layout.slab_first_bucket(layout.slabs) == layout.buckets);
+  for (std::int64_t s = 0; s < layout.slabs; ++s) {
+    CHECK(layout.slab_first_bucket(s + 1) > layout.slab_first_bucket(s));
+    const double w = work(layout.slab_first_bucket(s), layout.slab_first_bucket(s + 1));
+    CHECK(w == Approx(layout.slab_work[static_cast<std::size_t>(s)]).epsilon(1e-12));
+    balanced = std::max(balanced, w);
+    before = std::max(before, work(equal.slab_first_bucket(s), equal.slab_first_bucket(s + 1)));
+    rows += layout.slab_rows(s);
+  }
+  const double share = total / static_cast<double>(layout.slabs);
+  INFO("share " << share << ", largest group " << largest_group << ", balanced max " << balanced << ", equal rows max " << before);
+  CHECK(balanced < share + largest_group);
+  CHECK(before > 2 * balanced);
+  // The rows the slab buffers hold together: what fast_memory_bytes counts.
+  CHECK(rows == layout.n + layout.slabs * plan.width());
+  // And the spectrum is within its bound (the exact one at a sample of frequencies).
+  const auto fast = plan(p);
+  const double mass = oracle::mass(p);
+  const FrequencyGrid<2> grid(256);
+  for (std::size_t f = 0; f < grid.size(); f += 4099)
+    CHECK(std::abs(fast[f] - oracle::spectrum<2>(p, grid.frequency(f))) <= plan.error_bound() * mass + 1e-13 * mass);
+}
+
 #if defined(_OPENMP)
 TEST_CASE("fast spectra are bit-identical for any thread count", "[fast][openmp]") {
   const auto p = patterns::Poisson<2>{3}(200000, 0);
@@ -513,6 +586,9 @@ TEST_CASE("fast spectra are bit-identical for any thread count", "[fast][openmp]
     for (std::size_t f = 0; f < a.size(); ++f) REQUIRE(a[f] == b[f]);
   };
   same_for_thread_counts(patterns::Poisson<1>{3}(100000, 0), FrequencyGrid<1>(5000));
+  // Points crowding the seam: slabs of unequal rows (SpreadLayout::balance).
+  same_for_thread_counts(seam_band<2>(200000, 4), FrequencyGrid<2>(100));
+  same_for_thread_counts(seam_band<3>(100000, 5), FrequencyGrid<3>(12));
   // Called from inside a parallel region (the inner team may have one thread) and with
   // dynamic teams: the same bits, since no step relies on the team's size.
   {

@@ -125,13 +125,14 @@ class FastSpectrum {
     static_assert(std::decay_t<Pattern>::dimension == Dim, "freqmc: the pattern's dimension is not the plan's");
     const auto view = detail::as_view(pattern);
     const std::int64_t n = params_.fine;
-    const detail::SpreadLayout<Dim> layout(n, params_.kernel.width, poly_.lanes);
+    detail::SpreadLayout<Dim> layout(n, params_.kernel.width, poly_.lanes);
     detail::check_allocation(view.size(), sizeof(double) * (Dim + 1) + sizeof(std::uint32_t),
                              "the fast evaluator's sorted copy of the pattern");
     const auto workspace = acquire();
     detail::SpreadWorkspace<Dim>& ws = *workspace;
     const detail::WeightScale weights(view);
     detail::sort_by_bucket<Dim>(view, weights, layout, ws.sorted);
+    layout.balance(ws.sorted.bucket_start);
     const std::size_t real_size = Dim == 1 ? plan_->real_size() : batched_->real_size();
     const std::size_t complex_size = Dim == 1 ? plan_->complex_size() : batched_->complex_size();
     if (ws.fine.size() != real_size) ws.fine = fftw::AlignedArray<double>(real_size);

@@ -150,6 +150,14 @@ struct Footprint {
 };
 static_assert(sizeof(Footprint) == 48, "fast_memory_bytes counts 48 bytes per footprint");
 
+/// v = `cells` zeros. Slabs change size with the points (SpreadLayout::balance): a buffer
+/// kept from an evaluation where its slab was much larger is let go, so that the buffers
+/// held stay about the n + S·W rows fast_memory_bytes counts.
+inline void assign_zeros(std::vector<double>& v, std::size_t cells) {
+  if (v.capacity() > 2 * cells + 4096) std::vector<double>().swap(v);
+  v.assign(cells, 0.0);
+}
+
 /// One slab's buffers: the sum, and for crowded buckets a chunk and the compensation,
 /// scratch that is zero between evaluations (merges clear the chunk, the final pass the
 /// compensation) so that only the crowded buckets' footprints are touched; `crowded`
@@ -270,8 +278,8 @@ void spread_crowded_bucket(const SortedPoints<Dim>& pts, std::int64_t s_index, s
                            SlabBuffers& slab, bool& scratch_ready) {
   if (!scratch_ready) {  // the slab's first crowded bucket in this evaluation
     if (!slab.scratch_clean || slab.chunk.size() != cells) {
-      slab.chunk.assign(cells, 0.0);
-      slab.correction.assign(cells, 0.0);
+      assign_zeros(slab.chunk, cells);
+      assign_zeros(slab.correction, cells);
     }
     slab.scratch_clean = false;  // until the compensations are applied and cleared
     slab.crowded.clear();
@@ -298,17 +306,28 @@ void spread_all(const SortedPoints<Dim>& pts, const SpreadLayout<Dim>& layout, c
   const std::int64_t across = 1 + (W + SpreadLayout<Dim>::columns_per_bucket - 1) / SpreadLayout<Dim>::columns_per_bucket;
   const std::int64_t overlap = Dim == 3 ? reach * across * across : Dim == 2 ? reach * across : reach;
   buffers.resize(static_cast<std::size_t>(slabs));
+  // The slabs taken largest first (SpreadLayout::balance's estimate), so that the last
+  // ones the threads share are small (a row group that holds most points cannot be
+  // split). The bits do not depend on the order: each slab has its own buffer, folded
+  // in slab order.
+  std::vector<std::int64_t> order(static_cast<std::size_t>(slabs));
+  for (std::int64_t s = 0; s < slabs; ++s) order[static_cast<std::size_t>(s)] = s;
+  if (layout.slab_work.size() == order.size())
+    std::stable_sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
+      return layout.slab_work[static_cast<std::size_t>(a)] > layout.slab_work[static_cast<std::size_t>(b)];
+    });
   FirstException error;
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(dynamic, 1)
 #endif
-  for (std::int64_t s = 0; s < slabs; ++s) {
+  for (std::int64_t q = 0; q < slabs; ++q) {
+    const std::int64_t s = order[static_cast<std::size_t>(q)];
     try {
       SlabBuffers& slab = buffers[static_cast<std::size_t>(s)];
       std::vector<double>& buffer = slab.sum;
       const std::int64_t rows = layout.slab_rows(s);
       const auto cells = static_cast<std::size_t>(rows * layout.row_cells()) + Lanes;
-      buffer.assign(cells, 0.0);
+      assign_zeros(buffer, cells);
       const std::int64_t b0 = layout.slab_first_bucket(s), b1 = layout.slab_first_bucket(s + 1), row0 = layout.bucket_row(b0);
       // Buckets whose points could put more than kPlainContributions terms into a cell
       // (their count × the buckets covering a cell) are crowded; the others are spread
