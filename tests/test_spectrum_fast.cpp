@@ -453,9 +453,14 @@ void check_memory_estimate(std::int64_t K, double tol, std::size_t N, bool crowd
   // Not far above: every slab has its sum buffer, so held ≥ grid + one buffer per slab
   // and the estimate ≤ 3·held; when every slab is crowded all three buffers exist and
   // the estimate is what is held, to the allocator's headers and the bucket offsets
-  // (one 8-byte word per bucket, < 0.5 %).
+  // (one 8-byte word per bucket, < 0.5 %), less the row group the model adds for each
+  // slab boundary that may fall inside one (these uniform points balance on whole
+  // groups: three buffers of S − 1 groups' rows).
   CHECK(estimate <= 3.0 * held);
-  if (crowded) CHECK(std::abs(estimate - held) <= 0.005 * held);
+  const detail::SpreadLayout<Dim> layout(plan.fine_size(), W, (W + 3) / 4 * 4);
+  const double inside_groups = Dim == 1 ? 0.0
+                                        : 3.0 * 8.0 * static_cast<double>((layout.slabs - 1) * detail::SpreadLayout<Dim>::rows_per_bucket * layout.row_cells());
+  if (crowded) CHECK(std::abs(estimate - inside_groups - held) <= 0.005 * held);
 }
 
 TEST_CASE("the fast evaluator's memory estimate bounds what an evaluation allocates", "[fast][memory]") {
@@ -509,56 +514,76 @@ SamplingPattern<Dim> seam_band(std::size_t N, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("slabs share the spreading work where points crowd the seam", "[fast][balance]") {
-  // SpreadLayout::balance closes slab s at the first row group where the work so far
-  // reaches s/S of the total, so a slab holds less than total/S plus one group's work
-  // (clamps aside, which this input does not reach). Equal rows, as before balancing,
-  // put the band's points into the first and last slabs only; balanced, its few row
-  // groups (about 40 rows) go to slabs of their own.
-  const auto p = seam_band<2>(200000, 3);
-  const FastSpectrum<2> plan(FrequencyGrid<2>(256), 1e-9, p.size());
-  detail::SpreadLayout<2> layout(plan.fine_size(), plan.width(), (plan.width() + 3) / 4 * 4);
-  const detail::SpreadLayout<2> equal = layout;
-  detail::SortedPoints<2> sorted;
-  detail::sort_by_bucket<2>(detail::as_view(p), detail::WeightScale(detail::as_view(p)), layout, sorted);
+namespace {
+
+/// SpreadLayout::balance on a pattern: slab s starts at the boundary nearest to where
+/// the work so far is s/S of the total, so each slab holds less than total/S plus one
+/// step's work (a row group, or a bucket where a group holds more
+/// than 1.5 shares; clamps aside, which these inputs do not reach). Checked against
+/// the work recounted here, beside the equal rows it replaces; and the spectrum against
+/// the exact one at a sample of frequencies, within its bound.
+template <int Dim>
+void check_balance(const SamplingPattern<Dim>& p, std::int64_t K, double tol, bool split_groups, double gain) {
+  const FastSpectrum<Dim> plan(FrequencyGrid<Dim>(K), tol, p.size());
+  const int W = plan.width();
+  detail::SpreadLayout<Dim> layout(plan.fine_size(), W, (W + 3) / 4 * 4);
+  const detail::SpreadLayout<Dim> equal = layout;
+  detail::SortedPoints<Dim> sorted;
+  detail::sort_by_bucket<Dim>(detail::as_view(p), detail::WeightScale(detail::as_view(p)), layout, sorted);
   layout.balance(sorted.bucket_start);
-  REQUIRE(layout.slabs > 4);
-  double quads = std::ceil(plan.width() / 4.0) * plan.width();
-  const double cell_work = static_cast<double>(detail::SpreadLayout<2>::rows_per_bucket * layout.row_cells()) / 8.0;
-  auto work = [&](std::int64_t b0, std::int64_t b1) {  // of buckets [b0, b1), whole row groups
+  REQUIRE(layout.slabs >= 4);
+  double quads = std::ceil(W / 4.0);
+  for (int j = 1; j < Dim; ++j) quads *= W;
+  const double group_cells = static_cast<double>(detail::SpreadLayout<Dim>::rows_per_bucket * layout.row_cells()) / 8.0;
+  auto work = [&](std::int64_t b0, std::int64_t b1) {  // of buckets [b0, b1)
     return static_cast<double>(sorted.bucket_start[static_cast<std::size_t>(b1)] - sorted.bucket_start[static_cast<std::size_t>(b0)]) * quads +
-           cell_work * static_cast<double>((b1 - b0) / layout.sub_buckets);
+           group_cells * static_cast<double>(b1 - b0) / static_cast<double>(layout.sub_buckets);
   };
-  double total = 0.0, largest_group = 0.0;
-  for (std::int64_t g = 0; g < layout.groups; ++g) {
-    const double w = work(g * layout.sub_buckets, (g + 1) * layout.sub_buckets);
-    total += w;
-    largest_group = std::max(largest_group, w);
-  }
+  const std::int64_t step = split_groups ? 1 : layout.sub_buckets;
+  double largest_step = 0.0;
+  for (std::int64_t b = 0; b < layout.buckets; b += step) largest_step = std::max(largest_step, work(b, b + step));
+  const double share = work(0, layout.buckets) / static_cast<double>(layout.slabs);
   double balanced = 0.0, before = 0.0;
-  std::int64_t rows = 0;
+  std::int64_t rows = 0, inside = 0;
   CHECK(layout.slab_first_bucket(0) == 0);
   CHECK(layout.slab_first_bucket(layout.slabs) == layout.buckets);
   for (std::int64_t s = 0; s < layout.slabs; ++s) {
     CHECK(layout.slab_first_bucket(s + 1) > layout.slab_first_bucket(s));
+    inside += layout.slab_first_bucket(s + 1) % layout.sub_buckets != 0;
     const double w = work(layout.slab_first_bucket(s), layout.slab_first_bucket(s + 1));
-    CHECK(w == Approx(layout.slab_work[static_cast<std::size_t>(s)]).epsilon(1e-12));
+    CHECK(w == Approx(layout.slab_work[static_cast<std::size_t>(s)]).epsilon(1e-9));
     balanced = std::max(balanced, w);
     before = std::max(before, work(equal.slab_first_bucket(s), equal.slab_first_bucket(s + 1)));
     rows += layout.slab_rows(s);
   }
-  const double share = total / static_cast<double>(layout.slabs);
-  INFO("share " << share << ", largest group " << largest_group << ", balanced max " << balanced << ", equal rows max " << before);
-  CHECK(balanced < share + largest_group);
-  CHECK(before > 2 * balanced);
-  // The rows the slab buffers hold together: what fast_memory_bytes counts.
-  CHECK(rows == layout.n + layout.slabs * plan.width());
-  // And the spectrum is within its bound (the exact one at a sample of frequencies).
+  INFO(Dim << "-D: share " << share << ", largest step " << largest_step << ", balanced max " << balanced
+           << ", equal rows max " << before << ", boundaries inside a group " << inside);
+  CHECK((inside > 0) == split_groups);
+  CHECK(balanced < share + largest_step);
+  CHECK(before > gain * balanced);
+  // The rows the slab buffers hold together: n + S·W and a group's rows per boundary
+  // inside a group, within what fast_memory_bytes counts.
+  CHECK(rows == layout.n + layout.slabs * W + inside * detail::SpreadLayout<Dim>::rows_per_bucket);
   const auto fast = plan(p);
   const double mass = oracle::mass(p);
-  const FrequencyGrid<2> grid(256);
+  const FrequencyGrid<Dim> grid(K);
   for (std::size_t f = 0; f < grid.size(); f += 4099)
-    CHECK(std::abs(fast[f] - oracle::spectrum<2>(p, grid.frequency(f))) <= plan.error_bound() * mass + 1e-13 * mass);
+    CHECK(std::abs(fast[f] - oracle::spectrum<Dim>(p, grid.frequency(f))) <= plan.error_bound() * mass + 1e-13 * mass);
+}
+
+}  // namespace
+
+TEST_CASE("slabs share the spreading work where points crowd the seam", "[fast][balance]") {
+  // 2-D: the band's points lie in about 40 rows, five row groups, one of them with
+  // more than 1.5 shares: with equal rows they fall into the first and last slabs;
+  // balanced, between the buckets of those groups.
+  check_balance<2>(seam_band<2>(200000, 3), 256, 1e-9, true, 3.0);
+  // 3-D: within ±0.02 of the seam on a 128³ grid every point's taps start in the same
+  // row group, so only boundaries between its buckets (2 × 2 tiles of 8 × 8 cells) can
+  // share it out.
+  check_balance<3>(seam_band<3>(100000, 4), 32, 1e-9, true, 1.9);
+  // Uniform points: whole groups, and no worse than equal rows.
+  check_balance<2>(patterns::Poisson<2>{5}(200000, 0), 256, 1e-9, false, 0.9);
 }
 
 #if defined(_OPENMP)

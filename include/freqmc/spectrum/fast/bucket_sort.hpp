@@ -79,7 +79,7 @@ struct SpreadLayout {
   static constexpr std::int64_t columns_per_bucket = Dim == 2 ? 64 : 8;
   std::int64_t cube_side = 1;    // 2-D and 3-D: tiles per axis of the padded coordinates
   std::int64_t sub_buckets = 1;  // buckets per row group
-  std::vector<std::int64_t> slab_group;  // slab s: row groups [slab_group[s], slab_group[s + 1])
+  std::vector<std::int64_t> slab_bucket;  // slab s: buckets [slab_bucket[s], slab_bucket[s + 1])
   std::vector<double> slab_work;         // balance()'s estimate of each slab's work (empty before)
 
   SpreadLayout(std::int64_t n_, int width_, int lanes_) : n(n_), width(width_), lanes(lanes_) {
@@ -91,43 +91,54 @@ struct SpreadLayout {
       sub_buckets = Dim == 3 ? cube_side * cube_side : cube_side;
     }
     buckets = groups * sub_buckets;
-    // A fixed number of slabs (a function of the sizes only), each of whole row groups:
-    // equal shares of the groups until balance() has seen the points.
+    // A fixed number of slabs (a function of the sizes only): equal shares of the row
+    // groups until balance() has seen the points.
     slabs = std::max<std::int64_t>(1, std::min<std::int64_t>({16, groups, n / (2 * (width + 4))}));
-    slab_group.resize(static_cast<std::size_t>(slabs) + 1);
-    for (std::int64_t s = 0; s <= slabs; ++s) slab_group[static_cast<std::size_t>(s)] = s * groups / slabs;
+    slab_bucket.resize(static_cast<std::size_t>(slabs) + 1);
+    for (std::int64_t s = 0; s <= slabs; ++s) slab_bucket[static_cast<std::size_t>(s)] = s * groups / slabs * sub_buckets;
   }
   /// Moves the slabs' boundaries so that each holds about an equal share of the work:
   /// a point's taps (W^{D−1} rows of ⌈W/4⌉ quads) and each cell's zeroing and fold (an
-  /// eighth of that unit per cell). Points that crowd a few rows (at the seam, in
-  /// clusters) then spread on every thread, where equal rows left one thread most of
-  /// them. The boundaries are a function of the points, not of the threads; the slab
-  /// count and the rows all slabs hold together (n + S·W) do not change.
+  /// eighth of that unit per cell). Boundaries fall between row groups, or, where one
+  /// group holds more than 1.5 shares (points within a few rows, as at the seam in
+  /// 3-D), between buckets: a slab then holds a group's rows (8 + W) while holding part
+  /// of its buckets, the rows the memory model adds per boundary. Points that crowd a
+  /// few rows then spread on every thread, where equal rows left one thread most of
+  /// them. The boundaries are a function of the points, not of the threads.
   /// @param bucket_start the sorted points' bucket offsets (SortedPoints::bucket_start).
   void balance(const std::vector<std::size_t>& bucket_start) {
-    std::vector<double> before(static_cast<std::size_t>(groups) + 1, 0.0);  // the work of groups [0, g)
     double quads = std::ceil(width / 4.0);
     for (int j = 1; j < Dim; ++j) quads *= width;
-    const double cell_work = static_cast<double>(rows_per_bucket * row_cells()) / 8.0;
-    for (std::int64_t g = 0; g < groups; ++g) {
-      const auto points = bucket_start[static_cast<std::size_t>((g + 1) * sub_buckets)] -
-                          bucket_start[static_cast<std::size_t>(g * sub_buckets)];
-      before[static_cast<std::size_t>(g) + 1] = before[static_cast<std::size_t>(g)] + static_cast<double>(points) * quads + cell_work;
-    }
-    const double total = before.back();
-    std::int64_t g = 0;
-    for (std::int64_t s = 1; s < slabs; ++s) {
-      const double share = total * static_cast<double>(s) / static_cast<double>(slabs);
-      while (g < groups && before[static_cast<std::size_t>(g)] < share) ++g;
-      // At least one group per slab, and enough left for the slabs after it.
-      g = std::clamp(g, slab_group[static_cast<std::size_t>(s) - 1] + 1, groups - (slabs - s));
-      slab_group[static_cast<std::size_t>(s)] = g;
-    }
-    slab_work.resize(static_cast<std::size_t>(slabs));
-    for (std::size_t s = 0; s < slab_work.size(); ++s)
-      slab_work[s] = before[static_cast<std::size_t>(slab_group[s + 1])] - before[static_cast<std::size_t>(slab_group[s])];
+    const double bucket_cells = static_cast<double>(rows_per_bucket * row_cells()) / 8.0 / static_cast<double>(sub_buckets);
+    std::vector<double> before(static_cast<std::size_t>(buckets) + 1, 0.0);  // the work of buckets [0, b)
+    for (std::size_t b = 0; b < static_cast<std::size_t>(buckets); ++b)
+      before[b + 1] = before[b] + static_cast<double>(bucket_start[b + 1] - bucket_start[b]) * quads + bucket_cells;
+    const double share = before.back() / static_cast<double>(slabs);
+    // The cut at a granularity (whole groups, then single buckets): slab s starts at the
+    // boundary nearest to where the work so far is s shares (so each slab holds at most
+    // a share and one step's work), at least one step after the last and leaving a
+    // step for each slab after it.
+    auto cut = [&](std::int64_t step) {
+      const std::int64_t steps = buckets / step;
+      std::int64_t g = 0;
+      for (std::int64_t s = 1; s < slabs; ++s) {
+        const double target = share * static_cast<double>(s);
+        while (g < steps && before[static_cast<std::size_t>(g * step)] < target) ++g;
+        const bool lower = g > 0 && target - before[static_cast<std::size_t>((g - 1) * step)] < before[static_cast<std::size_t>(g * step)] - target;
+        g = std::clamp(g - (lower ? 1 : 0), slab_bucket[static_cast<std::size_t>(s) - 1] / step + 1, steps - (slabs - s));
+        slab_bucket[static_cast<std::size_t>(s)] = g * step;
+      }
+      slab_work.resize(static_cast<std::size_t>(slabs));
+      double most = 0.0;
+      for (std::size_t s = 0; s < slab_work.size(); ++s) {
+        slab_work[s] = before[static_cast<std::size_t>(slab_bucket[s + 1])] - before[static_cast<std::size_t>(slab_bucket[s])];
+        most = std::max(most, slab_work[s]);
+      }
+      return most;
+    };
+    if (cut(sub_buckets) > 1.5 * share && sub_buckets > 1 && buckets >= slabs) cut(1);
   }
-  std::int64_t slab_first_bucket(std::int64_t s) const noexcept { return slab_group[static_cast<std::size_t>(s)] * sub_buckets; }
+  std::int64_t slab_first_bucket(std::int64_t s) const noexcept { return slab_bucket[static_cast<std::size_t>(s)]; }
   /// The bucket of a point from its (wrapped) last-axis row and, in 3-D, its padded
   /// coordinates on axes 1 and 0.
   std::int64_t bucket_of(std::int64_t row, std::int64_t padded1, std::int64_t padded0) const noexcept {
@@ -149,7 +160,10 @@ struct SpreadLayout {
   /// Rows a slab buffer holds: its own, plus the W − 1 its last points reach
   /// (plus `lanes` in 1-D, where the rows are the SIMD axis).
   std::int64_t slab_rows(std::int64_t s) const noexcept {
-    return bucket_row(slab_first_bucket(s + 1)) - bucket_row(slab_first_bucket(s)) + width + (Dim == 1 ? lanes : 0);
+    // Through the end of the group of its last bucket (its next slab's first bucket may
+    // lie inside that group).
+    const std::int64_t end = std::min(n, (slab_first_bucket(s + 1) - 1) / sub_buckets * rows_per_bucket + rows_per_bucket);
+    return end - bucket_row(slab_first_bucket(s)) + width + (Dim == 1 ? lanes : 0);
   }
 };
 

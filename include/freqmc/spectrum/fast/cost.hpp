@@ -62,7 +62,8 @@ inline double kernel_error_bound(std::size_t s, int W, int dim) noexcept {
 /// The memory (bytes) a plan of fine size n and width W holds per evaluation, beyond
 /// the sorted pattern: the fine grid (real) and its transform (complex, n^{D−1}(n/2+1)),
 /// and the slab buffers (SpreadLayout's sizes: S slabs of their rows + W (+ lanes in
-/// 1-D) rows of padded^{D−1} cells, + lanes cells), three buffers each (sum, chunk,
+/// 1-D) rows of padded^{D−1} cells, a row group more for each of the S − 1 boundaries
+/// that may fall inside a group in 2-D and 3-D, + lanes cells), three buffers each (sum, chunk,
 /// correction) when crowded, and a footprint record per crowded bucket. In doubles: no
 /// overflow.
 inline double fast_memory_bytes(int dim, std::int64_t n, int W) noexcept {
@@ -70,7 +71,8 @@ inline double fast_memory_bytes(int dim, std::int64_t n, int W) noexcept {
   const double padded = nn + 2.0 * (W / 2 + 1) + lanes, rows_per_bucket = dim == 1 ? 512.0 : 8.0;
   const double groups = std::ceil(nn / rows_per_bucket);
   const double slabs = std::max(1.0, std::min({16.0, groups, std::floor(nn / (2.0 * (W + 4)))}));
-  const double slab_rows = nn + slabs * (W + (dim == 1 ? lanes : 0.0));
+  // (+ a row group per boundary inside a group, SpreadLayout::balance: 2-D and 3-D)
+  const double slab_rows = nn + slabs * (W + (dim == 1 ? lanes : 0.0)) + (dim == 1 ? 0.0 : (slabs - 1) * rows_per_bucket);
   const double grid = std::pow(nn, dim) * 8.0 + std::pow(nn, dim - 1) * (std::floor(nn / 2.0) + 1.0) * 16.0;
   const double buffers = 3.0 * (slab_rows * (dim == 1 ? 1.0 : std::pow(padded, dim - 1)) + slabs * lanes) * 8.0;
   // The crowded buckets' footprints: at most one 48-byte record per bucket.
