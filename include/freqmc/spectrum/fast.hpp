@@ -23,8 +23,9 @@
 // 8³ cells in 3-D), so that a bucket's footprint stays in the L1 cache, and spread slab
 // by slab into private buffers then added in slab order; a bucket that could put more
 // than 65 536 terms into a cell is spread in chunks merged by compensated sums. The
-// slabs are a function of the sizes only, so the result is the same for any number of
-// OpenMP threads.
+// slabs are a function of the sizes and of where the points lie (their count is fixed,
+// their boundaries share out the work, fast/bucket_sort.hpp), never of the threads, so
+// the result is the same for any number of OpenMP threads.
 //
 // The plan (FastSpectrum) chooses W and σ from the tolerance (the bounds of
 // kernel_table.hpp) and the expected number of points (a cost model fitted to
