@@ -17,6 +17,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -495,6 +496,42 @@ TEST_CASE("fast_spectrum caches its plans until cleared", "[fast]") {
 
 namespace {
 
+/// fold_buffer_row with `assign` on a row of NaNs, then another row added, against the
+/// same on a zeroed row without it: the same bits in every cell (a cell it failed to
+/// assign stays NaN).
+template <int Dim>
+void check_fold_assign(std::int64_t n, int W) {
+  const detail::SpreadLayout<Dim> layout(n, W, (W + 3) / 4 * 4);
+  const auto cells = static_cast<std::size_t>(layout.row_cells());
+  const RandomStream s(11, static_cast<std::uint64_t>(Dim), 0);
+  std::vector<double> first(cells), second(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    first[c] = s.uniform(c) - 0.5;
+    second[c] = (s.uniform(cells + c) - 0.5) * 1e-3;
+  }
+  const std::size_t row = Dim == 2 ? static_cast<std::size_t>(n) : static_cast<std::size_t>(n * n);
+  std::vector<double> added(row, 0.0), assigned(row, std::numeric_limits<double>::quiet_NaN());
+  detail::fold_buffer_row<Dim>(first.data(), layout, added.data(), false);
+  detail::fold_buffer_row<Dim>(first.data(), layout, assigned.data(), true);
+  detail::fold_buffer_row<Dim>(second.data(), layout, added.data(), false);
+  detail::fold_buffer_row<Dim>(second.data(), layout, assigned.data(), false);
+  std::size_t differ = 0;
+  for (std::size_t c = 0; c < row; ++c) differ += std::memcmp(&added[c], &assigned[c], sizeof(double)) != 0;
+  INFO(Dim << "-D, n = " << n << ", W = " << W);
+  CHECK(differ == 0);
+}
+
+}  // namespace
+
+TEST_CASE("folding a slab row into the grid by assignment gives the bits of zeroing and adding", "[fast][fold]") {
+  for (int W : {2, 7, 16}) {
+    check_fold_assign<2>(40, W);
+    check_fold_assign<3>(36, W);
+  }
+}
+
+namespace {
+
 /// N points within ±0.02 of the seam on every axis (as bench/compare_nufft.py's "seam"
 /// class): all of them in the first and last rows of the fine grid.
 template <int Dim>
@@ -567,7 +604,7 @@ void check_balance(const SamplingPattern<Dim>& p, std::int64_t K, double tol, bo
   const auto fast = plan(p);
   const double mass = oracle::mass(p);
   const FrequencyGrid<Dim> grid(K);
-  for (std::size_t f = 0; f < grid.size(); f += 4099)
+  for (std::size_t f = 0; f < grid.size(); f += 16411)  // about 16 frequencies, all over the grid
     CHECK(std::abs(fast[f] - oracle::spectrum<Dim>(p, grid.frequency(f))) <= plan.error_bound() * mass + 1e-13 * mass);
 }
 

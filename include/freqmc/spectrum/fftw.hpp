@@ -455,7 +455,7 @@ class BatchedRealTransform {
     }
     passes_.push_back(columns);
     try {
-      AlignedArray<fftw_complex> buffer(static_cast<std::size_t>(dims_[0]) * kBufferedBatch);
+      AlignedArray<fftw_complex> buffer(columns.buffered ? static_cast<std::size_t>(dims_[0]) * kBufferedBatch : 0);
       for (Pass& p : passes_)
         plan_pass(p, flags, in.data(), reinterpret_cast<double*>(p.buffered ? buffer.data() : a.data()));
     } catch (...) {
@@ -590,16 +590,17 @@ class BatchedRealTransform {
         std::complex<double>* const buffer = buffers.data() + static_cast<std::size_t>(me) * lines;
         auto* const from = reinterpret_cast<std::complex<double>*>(source + io);
         auto* const to = reinterpret_cast<std::complex<double>*>(target + oo);
-        // Whole batches copy a constant size (inlined moves, not a call per line).
-        const auto copy = [&](auto bytes) {
+        // In, transformed, out. Whole batches copy a constant size (inlined moves, not a
+        // call per line).
+        const auto through_buffer = [&](auto bytes) {
           for (std::ptrdiff_t r = 0; r < p.length; ++r) std::memcpy(buffer + r * p.batch, from + r * p.stride, bytes);
           fftw_execute_dft(v->plan, reinterpret_cast<fftw_complex*>(buffer), reinterpret_cast<fftw_complex*>(buffer));
           for (std::ptrdiff_t r = 0; r < p.length; ++r) std::memcpy(to + r * p.stride, buffer + r * p.batch, bytes);
         };
         if (is_rest)
-          copy(static_cast<std::size_t>(start + count - t0) * sizeof(std::complex<double>));
+          through_buffer(static_cast<std::size_t>(start + count - t0) * sizeof(std::complex<double>));
         else
-          copy(std::integral_constant<std::size_t, kBufferedBatch * sizeof(std::complex<double>)>{});
+          through_buffer(std::integral_constant<std::size_t, kBufferedBatch * sizeof(std::complex<double>)>{});
       } else if (p.real)
         fftw_execute_dft_r2c(v->plan, source + io, reinterpret_cast<fftw_complex*>(target + oo));
       else
