@@ -604,8 +604,11 @@ void check_balance(const SamplingPattern<Dim>& p, std::int64_t K, double tol, bo
   const auto fast = plan(p);
   const double mass = oracle::mass(p);
   const FrequencyGrid<Dim> grid(K);
-  for (std::size_t f = 0; f < grid.size(); f += 16411)  // about 16 frequencies, all over the grid
-    CHECK(std::abs(fast[f] - oracle::spectrum<Dim>(p, grid.frequency(f))) <= plan.error_bound() * mass + 1e-13 * mass);
+  // About 16 frequencies all over the grid, within the plan's bound plus the reference's
+  // allowance the other fast tests give (kDirectAccuracy; this long-double oracle is far
+  // more accurate).
+  for (std::size_t f = 0; f < grid.size(); f += 16411)
+    CHECK(std::abs(fast[f] - oracle::spectrum<Dim>(p, grid.frequency(f))) <= (plan.error_bound() + detail::kDirectAccuracy) * mass);
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ using cld = std::complex<long double>;
 
 namespace {
 
-constexpr ld kPiL = 3.141592653589793238462643383279502884L;
+constexpr double kPiD = static_cast<double>(oracle::kPi);  // π rounded to a double
 constexpr double kU = 0x1.0p-53;
 
 /// ∫_0^1 t e^{−izt} dt in long double.
@@ -60,19 +60,19 @@ cld quarter_disk_polar(ld R, const Frequency<2>& k) {
   static const oracle::GaussLegendre rule(20);
   const ld norm = std::hypot(static_cast<ld>(k[0]), static_cast<ld>(k[1]));
   const int panels = 8 + static_cast<int>(norm * R);
-  const ld width = kPiL / 2 / panels;
+  const ld width = oracle::kPi / 2 / panels;
   cld sum = 0;
   for (int p = 0; p < panels; ++p)
     for (std::size_t j = 0; j < rule.node.size(); ++j) {
       const ld phi = width * (p + rule.node[j]);
       const ld rho = k[0] * std::cos(phi) + k[1] * std::sin(phi);
-      sum += rule.weight[j] * width * R * R * e1(2 * kPiL * R * rho);
+      sum += rule.weight[j] * width * R * R * e1(2 * oracle::kPi * R * rho);
     }
   return sum;
 }
 
 std::complex<double> triangle_closed_form(const Frequency<2>& k, bool lower) {
-  const double two_pi = 2 * 3.14159265358979323846;
+  const double two_pi = 2 * kPiD;
   if (k[0] == 0 && k[1] == 0) return 0.5;
   if (k[1] == 0) return {0.0, (lower ? 1.0 : -1.0) / (two_pi * static_cast<double>(k[0]))};
   const double numerator = (k[0] == 0 ? 1.0 : 0.0) - (k[0] == (lower ? -k[1] : k[1]) ? 1.0 : 0.0);
@@ -93,7 +93,7 @@ TEST_CASE("unit-square functions: values follow the definitions and wrap periodi
   const integrands::QuarterDiskRamp ramp;
   const integrands::Triangle triangle;
   const integrands::LowerTriangle lower;
-  const double r2 = 2.0 / 3.14159265358979323846;
+  const double r2 = 2.0 / kPiD;
   CHECK(disk({0.0, 0.0}) == 1.0);
   CHECK(disk({std::sqrt(r2) * 0.999, 0.0}) == 1.0);
   CHECK(disk({std::sqrt(r2) * 1.001, 0.0}) == 0.0);
@@ -185,14 +185,14 @@ TEST_CASE("unit-square triangles: the edge formula equals the direct integral", 
 }
 
 TEST_CASE("quarter disk: coefficients against the polar route and the disk's Bessel transform", "[unit_square]") {
-  for (const double R2 : {2.0 / 3.14159265358979323846, 0.25, 1.0}) {
+  for (const double R2 : {2.0 / kPiD, 0.25, 1.0}) {
     const integrands::QuarterDisk disk(R2);
     const double R = disk.radius();
     for (const auto& k : test_frequencies()) {
       const double reach = R * std::hypot(static_cast<double>(k[0]), static_cast<double>(k[1]));
       // The header's accuracy 2^-52·R²(1 + 2π|k|R), with a factor 8 for the reference's own
       // rounding (long double phases of up to 2π·500 rad: below 10^-16).
-      const double tol = 8 * 0x1.0p-52 * R2 * (1 + 2 * 3.14159265358979323846 * reach);
+      const double tol = 8 * 0x1.0p-52 * R2 * (1 + 2 * kPiD * reach);
       const std::complex<double> got = disk.coefficient(k);
       const cld want = quarter_disk_polar(static_cast<ld>(R), k);
       INFO("R² = " << R2 << ", k = (" << k[0] << ", " << k[1] << "), got " << got << ", want "
@@ -220,16 +220,16 @@ TEST_CASE("quarter-disk ramp: coefficients as the mean of quarter disks over the
     const double norm = std::hypot(static_cast<double>(k[0]), static_cast<double>(k[1]));
     // f̂_QD(s) oscillates in s with bandwidth 2π|k|: on [a, b] ω = π|k|d, so 32 + ω nodes
     // (exact to degree 2n − 1 > 2ω) resolve it.
-    const oracle::GaussLegendre rule(32 + static_cast<int>(3.14159265358979323846 * norm * d));
+    const oracle::GaussLegendre rule(32 + static_cast<int>(kPiD * norm * d));
     std::complex<ld> mean = 0;
     ld bessel = 0;
     for (std::size_t j = 0; j < rule.node.size(); ++j) {
       const ld s = a + d * rule.node[j];
       const std::complex<double> q = integrands::QuarterDisk(static_cast<double>(s * s)).coefficient(k);
       mean += rule.weight[j] * std::complex<ld>(q.real(), q.imag());
-      bessel += rule.weight[j] * s * freqmc::detail::bessel_j1(static_cast<double>(2 * kPiL * s * norm)) / norm;
+      bessel += rule.weight[j] * s * freqmc::detail::bessel_j1(static_cast<double>(2 * oracle::kPi * s * norm)) / norm;
     }
-    const double tol = 8 * 0x1.0p-52 * b * b * (1 + 2 * 3.14159265358979323846 * b * norm);
+    const double tol = 8 * 0x1.0p-52 * b * b * (1 + 2 * kPiD * b * norm);
     const std::complex<double> got = ramp.coefficient(k);
     INFO("k = (" << k[0] << ", " << k[1] << "), got " << got << ", want " << static_cast<double>(mean.real()) << " + "
                  << static_cast<double>(mean.imag()) << "i");

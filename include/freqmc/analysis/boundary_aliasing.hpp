@@ -148,9 +148,10 @@ BoundaryAliasingError boundary_aliasing_error(const Pattern& pattern, const Spec
   }
   for (std::size_t j = 0; j < static_cast<std::size_t>(Dim); ++j) coefficients *= l1[j];
   out.truncation_bound = detail::rounded_up(mass * tail, 8);
-  // Compensated sums: each within 2u of Σ|terms|, each term within (Dim + 4)u of its size
-  // (the factors' own evaluations within a few u, 4u granted); the coefficients of the
-  // 2^Dim terms against Ŝ's error kDirectAccuracy·Σ|w_i|.
+  // Per unit of `magnitude` (Σ of the terms' sizes): a term's Dim products (Dim·u), its
+  // factors' evaluations and the subtractions g_j − B_j (6u granted in all), and the
+  // compensated sums' 2u: (Dim + 8)u. And the coefficients of the 2^Dim terms against
+  // Ŝ's error kDirectAccuracy·Σ|w_i|.
   out.rounding_bound = out.spectral.rounding_bound + (Dim + 8) * 0x1.0p-53 * magnitude +
                        static_cast<double>(1u << Dim) * detail::kDirectAccuracy * mass * coefficients;
   return out;

@@ -84,6 +84,20 @@
 #include "freqmc/core/pattern.hpp"
 
 namespace freqmc {
+namespace detail {
+
+/// φ(x) of a map symmetric about ½, from its lower half: lower(x) for x ≤ ½, 1 − lower(1 − x)
+/// above. One evaluation of lower() for both halves, so that φ(1 − x) = 1 − φ(x) holds as
+/// computed whatever a compiler contracts in one inlined copy and not another.
+template <class Lower>
+double from_lower_half(double x, const Lower& lower) noexcept {
+  const bool upper = x > 0.5;
+  const double half = lower(upper ? 1.0 - x : x);
+  return upper ? 1.0 - half : half;
+}
+
+}  // namespace detail
+
 /// Periodizing transforms: 1-D maps φ per axis, on integrands (transformed()) and on
 /// patterns (transform_pattern()).
 namespace transforms {
@@ -153,11 +167,7 @@ class Polynomial {
   /// @param x a point of [0, 1].
   /// @return I_x(r+1, r+1), relative error ≤ (2r + 4)u at the nearer end.
   double value(double x) const noexcept {
-    // One evaluation of lower() for both halves, so that the symmetry φ(1 − x) = 1 − φ(x)
-    // holds as computed whatever a compiler contracts in one inlined copy and not another.
-    const bool upper = x > 0.5;
-    const double half = lower(upper ? 1.0 - x : x);
-    return upper ? 1.0 - half : half;
+    return detail::from_lower_half(x, [this](double t) { return lower(t); });
   }
   /// @param x a point of [0, 1].
   /// @return φ′(x) = (2r + 1)·C(2r, r)·x^r(1 − x)^r.
@@ -217,11 +227,7 @@ class Sidi {
   /// @param x a point of [0, 1].
   /// @return J_r(πx)/(π c_r), absolute error a few r·u.
   double value(double x) const noexcept {
-    // One evaluation of lower() for both halves, so that the symmetry φ(1 − x) = 1 − φ(x)
-    // holds as computed whatever a compiler contracts in one inlined copy and not another.
-    const bool upper = x > 0.5;
-    const double half = lower(upper ? 1.0 - x : x);
-    return upper ? 1.0 - half : half;
+    return detail::from_lower_half(x, [this](double t) { return lower(t); });
   }
   /// @param x a point of [0, 1].
   /// @return φ′(x) = sin^r(πx)/c_r, sin(πx) taken as sin(π min(x, 1 − x)) (exact symmetry).
@@ -284,9 +290,7 @@ class TanhSinh {
   /// @param x a point of [0, 1].
   /// @return (ψ(x) − ψ(0))/(1 − 2ψ(0)).
   double value(double x) const noexcept {
-    const bool upper = x > 0.5;  // one evaluation for both halves, as Polynomial's
-    const double half = (lower_raw(upper ? 1.0 - x : x) - epsilon_) / norm_;
-    return upper ? 1.0 - half : half;
+    return detail::from_lower_half(x, [this](double t) { return (lower_raw(t) - epsilon_) / norm_; });
   }
   /// φ′(x) = (cπ/2) cosh(s) sech²((π/2) sinh s)/(1 − 2ψ(0)), s = c(2x − 1); sech²Y as
   /// 4e^{−2|Y|}/(1 + e^{−2|Y|})² (no overflow; underflows to 0).
