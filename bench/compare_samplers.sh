@@ -33,9 +33,10 @@ for b in json.load(open(sys.argv[1]))["benchmarks"]:
     if b.get("aggregate_name") == "median":
         rows[b["run_name"]] = b.get("ns_per_value", b.get("ns_per_pair"))
 best = min(rows["openqmc_pairs"], rows["openqmc_draw4"])
-print(f"{sys.argv[2]:9s} ns per value: freqmc value() {rows['freqmc_values']:.2f}, pair() {rows['freqmc_pairs']:.2f}; "
-      f"OpenQMC drawSample<2> {rows['openqmc_pairs']:.2f}, <4> {rows['openqmc_draw4']:.2f}; "
-      f"ratio value() {rows['freqmc_values'] / best:.2f}, pair() {rows['freqmc_pairs'] / best:.2f}")
+print(f"{sys.argv[2]:9s} ns per value: freqmc value() {rows['freqmc_values']:.2f}, pair() {rows['freqmc_pairs']:.2f}, "
+      f"fill() {rows['freqmc_fill']:.2f}; OpenQMC drawSample<2> {rows['openqmc_pairs']:.2f}, <4> {rows['openqmc_draw4']:.2f}; "
+      f"ratio value() {rows['freqmc_values'] / best:.2f}, pair() {rows['freqmc_pairs'] / best:.2f}, "
+      f"fill() {rows['freqmc_fill'] / best:.2f}")
 print(f"{sys.argv[2]:9s} ns per isolated pair: freqmc {rows['freqmc_pair_isolated']:.1f}, "
       f"OpenQMC {rows['openqmc_pair_isolated']:.1f}, ratio {rows['freqmc_pair_isolated'] / rows['openqmc_pair_isolated']:.2f}")
 PY

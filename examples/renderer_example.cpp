@@ -18,7 +18,14 @@ int main() {
     b += blue.value(pixel, i, 2) * blue.value(pixel, i, 3) / 16;
     c += pmj02.value(pixel, i, 2) * pmj02.value(pixel, i, 3) / 16;
   }
+  // The pixel's 16 samples × 8 dimensions in one call (AVX2 where the CPU has it): the
+  // same values, so the same estimate to the bit.
+  double block[16 * 8];
+  sobol.fill(pixel, SampleBlock::of_samples(0, 16).with_dimensions(0, 8), block, 16 * 8);
+  double d = 0;
+  for (std::uint32_t i = 0; i < 16; ++i) d += block[8 * i + 2] * block[8 * i + 3] / 16;
   // Floats for a GPU-style renderer: never 1.0f, which a plain float(value) can give.
   const float time = sobol.value_float(pixel, 0, 4);
-  std::printf("errors: sobol %+.2e, z-order %+.2e, pmj02 %+.2e; time %.6f\n", a - 0.25, b - 0.25, c - 0.25, time);
+  std::printf("errors: sobol %+.2e (filled: %s), z-order %+.2e, pmj02 %+.2e; time %.6f\n", a - 0.25,
+              d == a ? "the same" : "DIFFERENT", b - 0.25, c - 0.25, time);
 }

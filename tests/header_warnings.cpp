@@ -202,6 +202,11 @@ void sampler(const Sampler& s) {
   (void)s.pair_float(samplers::Pixel::at(1, 2), 3, 1);
   (void)s.value_float(samplers::Pixel::at(1, 2), 3, 1);
   (void)s.value_bits(samplers::Pixel::at(1, 2), 3, 1);
+  double block[3 * 11];
+  float block_float[3 * 11];
+  const auto b = samplers::SampleBlock::of_samples(2, 3).with_dimensions(1, 11);
+  s.fill(samplers::Pixel::at(1, 2), b, block, b.size());
+  s.fill(samplers::Pixel::at(1, 2), b, block_float, b.size());
 }
 
 [[maybe_unused]] void instantiate() {

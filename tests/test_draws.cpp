@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The draws a renderer makes besides value() (samplers/draws.hpp): pairs, floats that
-// are never 1, 32-bit integers — on every sampler, bit for bit what value() gives.
+// are never 1, 32-bit integers, blocks of samples — on every sampler, bit for bit what
+// value() gives.
 #include <catch2/catch.hpp>
 
 #include <freqmc/samplers/halton_lattice.hpp>
@@ -10,9 +11,13 @@
 #include <freqmc/samplers/jittered.hpp>
 #include <freqmc/samplers/poisson.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <type_traits>
+#include <vector>
 
 using namespace freqmc;
 using namespace freqmc::samplers;
@@ -104,4 +109,95 @@ TEST_CASE("53-bit fractions convert to doubles exactly", "[samplers][draws][hard
   }
   // Bits above the 21 of `low` are ignored.
   CHECK(detail::fraction_from_bits(7u, 0xFFE00000u) == detail::fraction_from_bits(7u, 0u));
+}
+
+namespace {
+
+// A block written by `write` against value() (value_float()) sample by sample, and the
+// buffer's slots past the block left as they were (a sentinel NaN).
+template <class T, class Sampler, class Write>
+void check_block(const Sampler& s, Pixel p, SampleBlock block, const Write& write) {
+  constexpr std::size_t kSentinels = 9;
+  std::vector<T> out(block.size() + kSentinels, std::numeric_limits<T>::quiet_NaN());
+  write(s, p, block, out.data());
+  for (std::uint32_t i = 0; i < block.samples; ++i)
+    for (std::uint32_t d = 0; d < block.dimensions; ++d) {
+      const std::uint32_t index = block.first_index + i, dimension = block.first_dimension + d;
+      const T got = out[std::size_t{i} * block.dimensions + d];
+      if constexpr (std::is_same<T, double>::value)
+        REQUIRE(bits_of(got) == bits_of(s.value(p, index, dimension)));
+      else
+        REQUIRE(got == s.value_float(p, index, dimension));  // neither is NaN
+    }
+  for (std::size_t k = block.size(); k < out.size(); ++k) REQUIRE(std::isnan(out[k]));
+}
+
+// Every way a block is written — fill(), and both of its versions where this build
+// has two and the CPU runs the second — on blocks of whole and partial chunks of 8
+// dimensions, at offsets, of one dimension and of none.
+// The blocks reach the sampler's last sample and dimension, or 2^16 and 2^20 for the
+// samplers that have any.
+template <class Sampler>
+void check_fill(const Sampler& s) {
+  const auto samples_per_pixel = static_cast<std::uint32_t>(std::min<std::uint64_t>(s.samples_per_pixel(), 1u << 16));
+  const auto dimensions = static_cast<std::uint32_t>(std::min<std::uint64_t>(s.dimensions(), 1u << 20));
+  const std::uint32_t n = samples_per_pixel < 21 ? samples_per_pixel : 21;
+  const SampleBlock blocks[] = {
+      SampleBlock::of_samples(0, n).with_dimensions(0, 8),
+      SampleBlock::of_samples(samples_per_pixel - n, n).with_dimensions(3, 13),
+      SampleBlock::of_samples(1, n - 1).with_dimensions(dimensions - 5, 5),
+      SampleBlock::of_samples(0, n).with_dimensions(dimensions - 24, 24),
+      SampleBlock::of_samples(n / 2, 1),
+      SampleBlock::of_samples(0, n).with_dimensions(0, 0),
+      SampleBlock::of_samples(0, 0).with_dimensions(0, 8),
+  };
+  const Pixel pixels[] = {Pixel::at(0, 0), Pixel::at(4095, 2160), Pixel::from_key(~0ull)};
+  for (const Pixel p : pixels)
+    for (const SampleBlock& b : blocks) {
+      auto public_fill = [](const Sampler& t, Pixel q, SampleBlock c, auto* out) { t.fill(q, c, out, c.size()); };
+      auto baseline = [](const Sampler& t, Pixel q, SampleBlock c, auto* out) { detail::fill_baseline(t, q, c, out); };
+      check_block<double>(s, p, b, public_fill);
+      check_block<float>(s, p, b, public_fill);
+      check_block<double>(s, p, b, baseline);
+      check_block<float>(s, p, b, baseline);
+#if FREQMC_CPU_DISPATCH
+      if (detail::cpu_runs_avx2()) {
+        auto avx2 = [](const Sampler& t, Pixel q, SampleBlock c, auto* out) { detail::fill_avx2(t, q, c, out); };
+        check_block<double>(s, p, b, avx2);
+        check_block<float>(s, p, b, avx2);
+      }
+#endif
+    }
+}
+
+}  // namespace
+
+TEST_CASE("a block fill is value() (value_float()) of each sample and dimension, bit for bit, on every sampler",
+          "[samplers][draws][fill]") {
+  for (const auto d : {Decorrelation::scramble, Decorrelation::shared, Decorrelation::shift}) {
+    check_fill(SobolSampler(5, d));
+    check_fill(BasicSobolSampler<SobolRandomization::owen>(5, d));
+    check_fill(BasicSobolSampler<SobolRandomization::digital_shift>(5, d));
+    check_fill(Pmj02Sampler(5, d, 10));
+    check_fill(HaltonSampler(5, d));
+    check_fill(LatticeSampler(5, d));
+    check_fill(JitteredSampler(9, 5, d));
+    check_fill(PoissonSampler(5, d));
+  }
+  check_fill(BasicSobolSampler<SobolRandomization::none>());
+  check_fill(ZOrder<SobolSampler>(SobolSampler(5), 16, 3));
+  check_fill(ZOrder<Pmj02Sampler>(Pmj02Sampler(5, Decorrelation::scramble, 12), 16, 3));
+}
+
+TEST_CASE("a block's first samples and dimensions are its own, whatever block they are drawn in",
+          "[samplers][draws][fill]") {
+  // The chunking of dimensions by 8 is the fill's and not the values': a block of 13
+  // dimensions from 3 holds, in its first 5, the block of 5 from 3.
+  const SobolSampler s(11);
+  const Pixel p = Pixel::at(7, 9);
+  std::vector<double> wide(16 * 13), narrow(16 * 5);
+  s.fill(p, SampleBlock::of_samples(4, 16).with_dimensions(3, 13), wide.data(), wide.size());
+  s.fill(p, SampleBlock::of_samples(4, 16).with_dimensions(3, 5), narrow.data(), narrow.size());
+  for (std::size_t i = 0; i < 16; ++i)
+    for (std::size_t d = 0; d < 5; ++d) REQUIRE(bits_of(wide[i * 13 + d]) == bits_of(narrow[i * 5 + d]));
 }

@@ -38,3 +38,26 @@ TEST_CASE("out-of-range queries reach FREQMC_ASSERT, in-range ones do not", "[as
   CHECK_THROWS_AS(plain.value(p, 0, 1024), assertion_failed);
   CHECK_NOTHROW(plain.value(p, 0, 1023));
 }
+
+TEST_CASE("a block fill checks its buffer, its ranges and the sampler's preconditions", "[assert][fill]") {
+  const Pixel p = Pixel::at(2, 3);
+  double out[64];
+  const auto block = SampleBlock::of_samples(0, 8).with_dimensions(0, 8);
+  CHECK_NOTHROW(SobolSampler().fill(p, block, out, 64));
+  CHECK_THROWS_AS(SobolSampler().fill(p, block, out, 63), assertion_failed);  // the buffer is short
+  // Dimensions 2^32 − 2 … 2^32 + 5 would wrap; indices likewise.
+  CHECK_THROWS_AS(SobolSampler().fill(p, SampleBlock::of_samples(0, 8).with_dimensions(0xFFFFFFFEu, 8), out, 64),
+                  assertion_failed);
+  CHECK_THROWS_AS(SobolSampler().fill(p, SampleBlock::of_samples(0xFFFFFFFCu, 8), out, 64), assertion_failed);
+  CHECK_NOTHROW(SobolSampler().fill(p, SampleBlock::of_samples(0xFFFFFFF8u, 8), out, 64));
+  // The sampler's own: Halton's 1024 dimensions, reached in a partial chunk and in a
+  // whole one (whichever version of the fill runs), and PMJ02's 2^m samples.
+  CHECK_NOTHROW(HaltonSampler().fill(p, SampleBlock::of_samples(0, 4).with_dimensions(1019, 5), out, 64));
+  CHECK_THROWS_AS(HaltonSampler().fill(p, SampleBlock::of_samples(0, 4).with_dimensions(1020, 5), out, 64),
+                  assertion_failed);
+  CHECK_THROWS_AS(HaltonSampler().fill(p, SampleBlock::of_samples(0, 4).with_dimensions(1017, 8), out, 64),
+                  assertion_failed);
+  CHECK_THROWS_AS(Pmj02Sampler(0, Decorrelation::scramble, 4).fill(p, SampleBlock::of_samples(12, 5), out, 64),
+                  assertion_failed);
+  CHECK_NOTHROW(Pmj02Sampler(0, Decorrelation::scramble, 4).fill(p, SampleBlock::of_samples(12, 4), out, 64));
+}

@@ -6,6 +6,8 @@
 // twice: for this CPU (-march=native) and for generic x86-64 (no -march). Nothing of it
 // is part of freqmc.
 //   *_values          one value per call, dimension innermost (freqmc's value())
+//   freqmc_fill       each pixel's 16 samples × 8 dimensions in one fill() (in a
+//                     generic build, its AVX2 version where the CPU has AVX2)
 //   *_pairs           four 2-D pairs per sample (freqmc's pair(), OpenQMC's drawSample<2>)
 //   openqmc_draw4     two 4-D domains per sample (OpenQMC's own per-sample pattern)
 //   *_pair_isolated   one pair per call through a function that is not inlined: the
@@ -28,6 +30,9 @@ using freqmc::samplers::SobolSampler;
 void freqmc_values(benchmark::State& state) { renderer_loop(state, SobolSampler(7)); }
 BENCHMARK(freqmc_values);
 
+void freqmc_fill(benchmark::State& state) { fill_loop(state, SobolSampler(7)); }
+BENCHMARK(freqmc_fill);
+
 void freqmc_pairs(benchmark::State& state) { pair_loop(state, SobolSampler(7)); }
 BENCHMARK(freqmc_pairs);
 
@@ -46,12 +51,7 @@ __attribute__((noinline)) void openqmc_frame(const Draw& draw, double* out) {
 }
 template <class Draw>
 void openqmc_loop(benchmark::State& state, const Draw& draw) {
-  for (auto _ : state) {
-    double sum[8];
-    openqmc_frame(draw, sum);
-    benchmark::DoNotOptimize(sum);
-  }
-  per_value(state);
+  time_frames(state, [&](double* sum) { openqmc_frame(draw, sum); });
 }
 
 void openqmc_pairs(benchmark::State& state) {

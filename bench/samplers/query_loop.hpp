@@ -34,18 +34,43 @@ __attribute__((noinline)) void frame(const Query& query, double* out) {
         for (std::uint32_t d = 0; d < 8; ++d) sum[d] += query(Pixel::at(x, y), i, d);
   for (int d = 0; d < 8; ++d) out[d] = sum[d];
 }
-template <class Query>
-void pixel_loop(benchmark::State& state, const Query& query) {
+// Times `frame(sum)`, a frame that leaves its 8 sums in sum, in ns per value.
+template <class Frame>
+void time_frames(benchmark::State& state, const Frame& frame) {
   for (auto _ : state) {
     double sum[8];
-    frame(query, sum);
+    frame(sum);
     benchmark::DoNotOptimize(sum);
   }
   per_value(state);
 }
+template <class Query>
+void pixel_loop(benchmark::State& state, const Query& query) {
+  time_frames(state, [&](double* sum) { frame(query, sum); });
+}
 template <class Sampler>
 void renderer_loop(benchmark::State& state, const Sampler& sampler) {
   pixel_loop(state, [&](Pixel p, std::uint32_t i, std::uint32_t d) { return sampler.value(p, i, d); });
+}
+
+// The same loop drawing each pixel's 16 samples × 8 dimensions with one fill() into a
+// buffer (where FREQMC_CPU_DISPATCH, an AVX2 version chosen at run time), then summed.
+template <class Sampler>
+__attribute__((noinline)) void fill_frame(const Sampler& sampler, double* out) {
+  double sum[8] = {};
+  double block[16 * 8];
+  const auto samples = freqmc::samplers::SampleBlock::of_samples(0, 16).with_dimensions(0, 8);
+  for (std::uint32_t y = 0; y < 64; ++y)
+    for (std::uint32_t x = 0; x < 64; ++x) {
+      sampler.fill(Pixel::at(x, y), samples, block, 16 * 8);
+      for (std::uint32_t i = 0; i < 16; ++i)
+        for (std::uint32_t d = 0; d < 8; ++d) sum[d] += block[i * 8 + d];
+    }
+  for (int d = 0; d < 8; ++d) out[d] = sum[d];
+}
+template <class Sampler>
+void fill_loop(benchmark::State& state, const Sampler& sampler) {
+  time_frames(state, [&](double* sum) { fill_frame(sampler, sum); });
 }
 
 // The same values one call at a time, through a function the compiler cannot inline or

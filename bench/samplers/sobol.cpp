@@ -40,6 +40,10 @@ void sobol_query_owen_fast_z_order(benchmark::State& state) {
 }
 BENCHMARK(sobol_query_owen_fast_z_order);
 
+// Each pixel's 16 samples × 8 dimensions with one fill().
+void sobol_fill_owen_fast(benchmark::State& state) { fill_loop(state, SobolSampler(7)); }
+BENCHMARK(sobol_fill_owen_fast);
+
 // The pixel's sequence taken once (at(pixel)), then value(i, d).
 __attribute__((noinline)) void pixel_sequence_frame(const SobolSampler& sampler, double* out) {
   double sum[8] = {};
@@ -53,12 +57,7 @@ __attribute__((noinline)) void pixel_sequence_frame(const SobolSampler& sampler,
 }
 void sobol_query_owen_fast_pixel_sequence(benchmark::State& state) {
   const SobolSampler sampler(7);
-  for (auto _ : state) {
-    double sum[8];
-    pixel_sequence_frame(sampler, sum);
-    benchmark::DoNotOptimize(sum);
-  }
-  per_value(state);
+  time_frames(state, [&](double* sum) { pixel_sequence_frame(sampler, sum); });
 }
 BENCHMARK(sobol_query_owen_fast_pixel_sequence);
 

@@ -66,7 +66,7 @@ class BasicSobolSampler : public PixelDraws<BasicSobolSampler<R>>, public Sample
   /// @param dimension the dimension.
   /// @pre without randomization, dimension < 1024 (FREQMC_ASSERT).
   /// @return at(pixel).value(index, dimension).
-  double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+  FREQMC_ALWAYS_INLINE double value(Pixel pixel, std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     return at(pixel).value(index, dimension);
   }
   /// The top 32 digits of value(): the scrambled Sobol' digits (plus the shift).
@@ -117,7 +117,7 @@ class BasicSobolSampler<R>::PixelSequence {
   /// @param dimension the dimension.
   /// @pre without randomization, dimension < 1024 (FREQMC_ASSERT).
   /// @return fixed(index, dimension) as a double, exactly.
-  double value(std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+  FREQMC_ALWAYS_INLINE double value(std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     return detail::fraction_from_bits(fixed(index, dimension));
   }
 
@@ -127,7 +127,7 @@ class BasicSobolSampler<R>::PixelSequence {
   /// @pre without randomization, dimension < 1024 (FREQMC_ASSERT).
   /// @return the fraction (digits·2^21 + low)·2^-53: the scrambled Sobol' digits (plus
   ///         the shift) and the 21 below them.
-  detail::Fixed53 fixed(std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
+  FREQMC_ALWAYS_INLINE detail::Fixed53 fixed(std::uint32_t index, std::uint32_t dimension) const FREQMC_NOEXCEPT {
     if constexpr (R == SobolRandomization::none) {
       FREQMC_ASSERT(dimension < static_cast<std::uint32_t>(detail::kSobolDimensions));
       // Past the table (a build without assertions), dimension mod 1024: never memory
@@ -181,9 +181,10 @@ class BasicSobolSampler<R>::PixelSequence {
   std::uint32_t shift_ = 0;  // the seed of its Cranley–Patterson shifts (0: none)
 };
 
-// Without branches, so that value() stays branch-free and vectorizable.
+// Without branches, so that value() stays branch-free and vectorizable; inline (as
+// the members defined in the class are), so that compilers inline it into loops.
 template <SobolRandomization R>
-typename BasicSobolSampler<R>::PixelSequence BasicSobolSampler<R>::at(Pixel pixel) const noexcept {
+inline typename BasicSobolSampler<R>::PixelSequence BasicSobolSampler<R>::at(Pixel pixel) const noexcept {
   PixelSequence s;
   const auto seeds = pixel_seeds(pixel);
   s.base_ = seeds.base;

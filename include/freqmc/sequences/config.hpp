@@ -7,7 +7,8 @@
 // under -fno-exceptions. Its functions carry FREQMC_HOST_DEVICE, empty by default; a
 // CUDA or HIP build defines it (to __host__ __device__) before including any header.
 /// @file
-/// The configuration macros: FREQMC_HOST_DEVICE, FREQMC_ASSERT, FREQMC_NOEXCEPT.
+/// The configuration macros: FREQMC_HOST_DEVICE, FREQMC_ASSERT, FREQMC_NOEXCEPT,
+/// FREQMC_ALWAYS_INLINE.
 #pragma once
 
 #include <cassert>
@@ -33,4 +34,15 @@
 /// (to nothing), so that the exception reaches the caller.
 #ifndef FREQMC_NOEXCEPT
 #define FREQMC_NOEXCEPT noexcept
+#endif
+
+/// A function inlined wherever it is called: the per-value kernels of the samplers,
+/// whose loops vectorize only once the kernel is inlined (compilers' size limits
+/// would keep some of them calls: Clang's for a generic x86-64 build, for instance),
+/// and the loop of a block draw, so that it is compiled for the target of the function
+/// that calls it (sequences/cpu_dispatch.hpp).
+#if defined(__GNUC__) || defined(__clang__)
+#define FREQMC_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define FREQMC_ALWAYS_INLINE inline
 #endif
