@@ -50,6 +50,26 @@ TEST_CASE("a random stream is a pure function of (seed, realization, dimension, 
   CHECK(static_cast<double>(~std::uint64_t{0} >> 11) * 0x1.0p-53 < 1.0);
 }
 
+TEST_CASE("a stream's block is its two values, from one Philox call", "[random]") {
+  // Blocks at the ends of the index range (2^39 − 1 holds values 2^40 − 2 and 2^40 − 1),
+  // the largest realization, every domain, and the Random123 vector the block's counter
+  // makes for block 0 of seed 0, realization 0, dimension 0.
+  const std::uint64_t last_block = detail::kMaxStreamIndex >> 1;
+  for (const StreamDomain domain : {StreamDomain::pattern, StreamDomain::shift, StreamDomain::integrand})
+    for (const std::uint64_t realization : {std::uint64_t{0}, std::uint64_t{3}, detail::kMaxStreamRealization})
+      for (const std::uint64_t block : {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{12345}, (std::uint64_t{1} << 32) + 7, last_block}) {
+        const detail::StreamBlock b = detail::stream_block(7, realization, 5, domain, block);
+        CHECK(b.even == detail::stream_bits(7, realization, 5, domain, 2 * block));
+        CHECK(b.odd == detail::stream_bits(7, realization, 5, domain, 2 * block + 1));
+      }
+  const detail::StreamBlock zero = detail::stream_block(0, 0, 0, StreamDomain::pattern, 0);
+  CHECK(zero.even == 0x6627e8d5e169c58dull);
+  CHECK(zero.odd == 0xbc57ac4c9b00dbd8ull);
+  const detail::StreamCursor cursor{7, 3, 2};
+  CHECK(cursor.block_at(9).even == cursor.at(18));
+  CHECK(cursor.block_at(9).odd == cursor.at(19));
+}
+
 TEST_CASE("uniform values have the moments of U(0,1) (α = 1e-6 per check)", "[random]") {
   // n = 2^20 values: the mean has sd 1/√(12n) = 2.8e-4, the mean of u² sd √(4/45 n) = 2.9e-4;
   // |z| < 4.9 at α = 1e-6.

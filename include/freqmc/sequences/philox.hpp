@@ -56,6 +56,19 @@ FREQMC_HOST_DEVICE inline std::array<std::uint32_t, 4> philox4x32_10(std::array<
 inline constexpr std::uint64_t kMaxStreamRealization = (std::uint64_t{1} << 48) - 1;
 inline constexpr std::uint64_t kMaxStreamIndex = (std::uint64_t{1} << 40) - 1;
 
+/// The four 32-bit words of block `block` ≤ 2^39 − 1 of the stream (seed, realization ≤
+/// 2^48 − 1, dimension, domain): value 2·block is words 0 and 1, value 2·block + 1
+/// words 2 and 3.
+FREQMC_HOST_DEVICE inline std::array<std::uint32_t, 4> stream_words(std::uint64_t seed, std::uint64_t realization,
+                                                                    std::uint32_t dimension, StreamDomain domain,
+                                                                    std::uint64_t block) noexcept {
+  const auto high = static_cast<std::uint32_t>((realization >> 32) & 0xFFFFu) |
+                    static_cast<std::uint32_t>(((block >> 32) & 0x7Fu) << 16) |
+                    (static_cast<std::uint32_t>(domain) << 24);
+  return philox4x32_10({static_cast<std::uint32_t>(block), dimension, static_cast<std::uint32_t>(realization), high},
+                       {static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)});
+}
+
 /// 64 random bits: value `index` ≤ 2^40 − 1 of the stream (seed, realization ≤ 2^48 − 1,
 /// dimension, domain). Higher bits of index and realization are not part of the
 /// counter (FREQMC_ASSERT): callers check them where they come from user input.
@@ -63,15 +76,21 @@ FREQMC_HOST_DEVICE inline std::uint64_t stream_bits(std::uint64_t seed, std::uin
                                                     std::uint32_t dimension, StreamDomain domain,
                                                     std::uint64_t index) FREQMC_NOEXCEPT {
   FREQMC_ASSERT(index <= kMaxStreamIndex && realization <= kMaxStreamRealization);
-  const std::uint64_t block = index >> 1;
-  const auto high = static_cast<std::uint32_t>((realization >> 32) & 0xFFFFu) |
-                    static_cast<std::uint32_t>(((block >> 32) & 0x7Fu) << 16) |
-                    (static_cast<std::uint32_t>(domain) << 24);
-  const auto out = philox4x32_10(
-      {static_cast<std::uint32_t>(block), dimension, static_cast<std::uint32_t>(realization), high},
-      {static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)});
+  const auto out = stream_words(seed, realization, dimension, domain, index >> 1);
   const std::size_t half = static_cast<std::size_t>(index & 1u) * 2;
   return (std::uint64_t{out[half]} << 32) | out[half + 1];
+}
+
+/// Values 2·block and 2·block + 1 of a stream (stream_bits), from one Philox call.
+struct StreamBlock {
+  std::uint64_t even;  ///< value 2·block
+  std::uint64_t odd;   ///< value 2·block + 1
+};
+FREQMC_HOST_DEVICE inline StreamBlock stream_block(std::uint64_t seed, std::uint64_t realization, std::uint32_t dimension,
+                                                   StreamDomain domain, std::uint64_t block) FREQMC_NOEXCEPT {
+  FREQMC_ASSERT(block <= (kMaxStreamIndex >> 1) && realization <= kMaxStreamRealization);
+  const auto out = stream_words(seed, realization, dimension, domain, block);
+  return {(std::uint64_t{out[0]} << 32) | out[1], (std::uint64_t{out[2]} << 32) | out[3]};
 }
 
 /// A double uniform on [0, 1): the top 53 bits of a 64-bit word times 2^-53.
@@ -104,6 +123,10 @@ struct StreamCursor {
 
   FREQMC_HOST_DEVICE std::uint64_t at(std::uint64_t index) const FREQMC_NOEXCEPT {
     return stream_bits(seed, realization, dimension, StreamDomain::pattern, index);
+  }
+  /// Values 2·block and 2·block + 1 at once (one Philox call).
+  FREQMC_HOST_DEVICE StreamBlock block_at(std::uint64_t block) const FREQMC_NOEXCEPT {
+    return stream_block(seed, realization, dimension, StreamDomain::pattern, block);
   }
   FREQMC_HOST_DEVICE std::uint64_t bits() FREQMC_NOEXCEPT { return at(next++); }
   /// Uniform on [0, n), n ≥ 1 (bounded_draw).

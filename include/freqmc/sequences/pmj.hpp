@@ -384,11 +384,12 @@ inline void pmj_generate(PmjVariant variant, std::uint64_t seed, std::uint64_t r
       // The balanced choice, once per even level: x neighbour of t for every t, or y.
       const bool swap_x = L % 2 == 0 && (choices_stream.at(static_cast<std::uint64_t>(L)) >> 63) != 0;
       walks.run(L, swap_x, size, end, X, Y);
-      // Then the offsets inside the strata: values 2i and 2i + 1 of stream 0, one block.
+      // Then the offsets inside the strata: values 2i and 2i + 1 of stream 0, block i.
       const int jitter = kPmjBits - L;
       for (std::size_t i = size; i < end; ++i) {
-        X[i] = (X[i] << jitter) | (offsets.at(2 * i) >> (64 - jitter));
-        Y[i] = (Y[i] << jitter) | (offsets.at(2 * i + 1) >> (64 - jitter));
+        const StreamBlock u = offsets.block_at(i);
+        X[i] = (X[i] << jitter) | (u.even >> (64 - jitter));
+        Y[i] = (Y[i] << jitter) | (u.odd >> (64 - jitter));
       }
       size = end;
     }
