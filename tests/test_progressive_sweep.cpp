@@ -101,8 +101,10 @@ TEST_CASE("a disk's batch values are its point values, on the seam and at the ri
 TEST_CASE("the one-pass sweep gives the pattern-by-pattern errors to rounding", "[sweep][progressive]") {
   const auto sobol = sweep_sampler("sobol", patterns::Sobol<2>{3});
   const auto poisson = sweep_sampler("poisson", patterns::Poisson<2>{3});
+  const auto pmj02 = sweep_sampler("pmj02", patterns::Pmj02<2>{3});  // through its stream
   REQUIRE(static_cast<bool>(sobol.fill));
   REQUIRE(static_cast<bool>(poisson.fill));
+  REQUIRE(static_cast<bool>(pmj02.fill));
   REQUIRE(static_cast<bool>(sweep_sampler("halton", patterns::Halton<2>{3}).fill));
   REQUIRE_FALSE(static_cast<bool>(sweep_sampler("jitter", patterns::Jittered<2>{3}).fill));  // not progressive
   auto without_fill = [](SweepSampler<2> s) {
@@ -113,8 +115,9 @@ TEST_CASE("the one-pass sweep gives the pattern-by-pattern errors to rounding", 
                                                      sweep_family("gaussians", integrands::RandomGaussian{11})};
   // N not sorted, not powers of two, one below a chunk and several chunks.
   const std::vector<std::uint64_t> Ns = {5000, 16, 4096, 100, 12289};
-  const SweepResult fast = run_sweep<2>({sobol, poisson}, integrands, Ns, 3, 6);
-  const SweepResult slow = run_sweep<2>({without_fill(sobol), without_fill(poisson)}, integrands, Ns, 3, 6);
+  const SweepResult fast = run_sweep<2>({sobol, poisson, pmj02}, integrands, Ns, 3, 6);
+  const SweepResult slow =
+      run_sweep<2>({without_fill(sobol), without_fill(poisson), without_fill(pmj02)}, integrands, Ns, 3, 6);
   REQUIRE(fast.cells.size() == slow.cells.size());
   const double u = std::numeric_limits<double>::epsilon() / 2;
   for (std::size_t c = 0; c < fast.cells.size(); ++c) {
@@ -157,4 +160,39 @@ TEST_CASE("the mean absolute error and its standard error", "[sweep][progressive
   c.errors = {0.0, 0.0, 0.0, 4.0};
   REQUIRE(c.mean_absolute_error() == 1.0);
   REQUIRE(std::sqrt(c.mse()) == 2.0);
+}
+
+TEST_CASE("a PMJ02 stream gives the pattern's points bit for bit, built level by level as it is read",
+          "[sweep][progressive][pmj]") {
+  // Chunks at any offset, out of order, across level boundaries, and a restart with
+  // another realization in the same memory: every point is operator()'s (N = 3000,
+  // not a power of two: its last level is partial, the stream's whole).
+  const patterns::Pmj02<2> pmj{7};
+  for (const std::uint64_t r : {std::uint64_t{0}, std::uint64_t{5}}) {
+    const SamplingPattern<2> pattern = pmj(3000, r);
+    patterns::Pmj02Stream stream = pmj.stream(r == 0 ? 9 : 0);
+    stream.fill(0, 10, std::vector<double>(20).data(), 10);  // another realization first
+    stream.restart(r);
+    REQUIRE(stream.realization() == r);
+    REQUIRE(stream.built() == 0);
+    const std::size_t chunks[][2] = {{0, 1}, {1, 1}, {2, 5}, {7, 1}, {8, 500}, {2048, 952}, {1000, 1048}, {508, 3}};
+    for (const auto& c : chunks) {
+      std::vector<double> out(2 * (c[1] + 3));
+      stream.fill(c[0], c[1], out.data(), c[1] + 3);
+      for (std::size_t i = 0; i < c[1]; ++i) {
+        REQUIRE(out[i] == pattern.points()(0, static_cast<Eigen::Index>(c[0] + i)));
+        REQUIRE(out[c[1] + 3 + i] == pattern.points()(1, static_cast<Eigen::Index>(c[0] + i)));
+      }
+      // Whole levels: the power of two at or above the last point read, never less.
+      REQUIRE(stream.built() >= c[0] + c[1]);
+      REQUIRE((stream.built() & (stream.built() - 1)) == 0);
+    }
+    REQUIRE(stream.built() == 4096);
+  }
+  std::vector<double> buffer(16);
+  patterns::Pmj02Stream stream = pmj.stream(1);
+  CHECK_THROWS_WITH(stream.fill(0, 8, buffer.data(), 4), Catch::Contains("stride"));
+  CHECK_THROWS_WITH(stream.fill((std::uint64_t{1} << 32) - 2, 3, buffer.data(), 8), Catch::Contains("2^32"));
+  CHECK_THROWS_AS(pmj.stream(RandomStream::max_realization + 1), freqmc::invalid_argument);
+  CHECK_THROWS_AS(stream.restart(RandomStream::max_realization + 1), freqmc::invalid_argument);
 }

@@ -22,6 +22,8 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <type_traits>
 #include <string>
@@ -86,6 +88,26 @@ struct has_fill<G, std::void_t<decltype(std::declval<const G&>().fill(std::uint6
                                                                          static_cast<double*>(nullptr), std::size_t{}))>>
     : std::true_type {};
 
+/// A generator read progressively through a stream per realization (patterns::Pmj02):
+/// generator.stream(r) with fill(first, count, out, stride), realization() and
+/// restart(r).
+template <class G, class = void>
+struct has_stream : std::false_type {};
+template <class G>
+struct has_stream<G, std::void_t<decltype(std::declval<const G&>().stream(std::uint64_t{}).fill(
+                                     std::uint64_t{}, std::size_t{}, static_cast<double*>(nullptr), std::size_t{})),
+                                 decltype(std::declval<const G&>().stream(std::uint64_t{}).restart(std::uint64_t{})),
+                                 decltype(std::declval<const G&>().stream(std::uint64_t{}).realization())>>
+    : std::true_type {};
+
+/// The stream of the realization a sweep is reading, kept between its chunks (a
+/// sampler's copies share it; the mutex keeps concurrent readers correct).
+template <class Stream>
+struct SharedStream {
+  std::mutex mutex;
+  std::optional<Stream> stream;
+};
+
 /// Σ_i f(x_i) over `count` points stored by axis (axis j of point i at x[j·stride + i]):
 /// blocks of 256 values (from f.values(points, stride, count, out) where the integrand
 /// has that batch form, else f(x) point by point), each summed in eight lanes of
@@ -137,8 +159,12 @@ double sum_over_points(const F& f, const double* x, std::size_t stride, std::siz
 }  // namespace detail
 
 /// A sampler from a pattern generator, copied into `draw`: draw(N, r) = generator(N, r);
-/// and into `fill` when the generator is progressive (has fill(first, count, r, out,
-/// stride), as patterns::Sobol, patterns::Halton and patterns::Poisson).
+/// and into `fill` when the generator is progressive: it has fill(first, count, r, out,
+/// stride), as patterns::Sobol, patterns::Halton and patterns::Poisson; or stream(r),
+/// whose fill(first, count, out, stride) builds the realization as far as it is read
+/// (patterns::Pmj02): `fill` then keeps the stream of the last realization read (its
+/// points, 24 bytes each up to a power of two ≥ the last point read), and starts over,
+/// in the same memory, when another is asked for.
 /// @tparam Generator a pattern generator G(N, realization) with a `dimension`.
 /// @param name the sampler's name.
 /// @param generator the generator.
@@ -150,6 +176,18 @@ SweepSampler<Generator::dimension> sweep_sampler(std::string name, Generator gen
     s.fill = [generator](std::uint64_t first, std::size_t count, std::uint64_t r, double* out, std::size_t stride) {
       generator.fill(first, count, r, out, stride);
     };
+  else if constexpr (detail::has_stream<Generator>::value) {
+    using Stream = decltype(generator.stream(std::uint64_t{}));
+    auto shared = std::make_shared<detail::SharedStream<Stream>>();
+    s.fill = [generator, shared](std::uint64_t first, std::size_t count, std::uint64_t r, double* out, std::size_t stride) {
+      const std::lock_guard<std::mutex> lock(shared->mutex);
+      if (!shared->stream)
+        shared->stream.emplace(generator.stream(r));
+      else if (shared->stream->realization() != r)
+        shared->stream->restart(r);
+      shared->stream->fill(first, count, out, stride);
+    };
+  }
   return s;
 }
 /// A fixed integrand, which must know its integral.

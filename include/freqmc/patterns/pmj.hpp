@@ -95,6 +95,65 @@ struct Pmj {
   }
 };
 
+/// Realization r of a PMJ02 sequence, built as far as it is read: fill() writes points
+/// first … first + count − 1 of Pmj02<2>{seed}(N, r) for any N > first + count − 1,
+/// building whole levels as it needs them. A sweep's one pass over N_max points reads
+/// it chunk after chunk in O(N_max) (Pmj02::stream, run_sweep), with no pattern of
+/// N_max points made; the construction is level by level (sequences/pmj.hpp), so what
+/// a chunk needs beyond the points built is the next power of two of them.
+class Pmj02Stream {
+ public:
+  /// @param seed the sequence's seed (Pmj02::seed).
+  /// @param realization the realization r.
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  Pmj02Stream(std::uint64_t seed, std::uint64_t realization) : seed_(seed), realization_(realization), built_(seed, realization) {
+    (void)RandomStream(seed, realization);  // refuses a realization no stream can name
+  }
+  /// Points first … first + count − 1, axis j of point first + i at out[j·stride + i].
+  /// @param first the first point's index.
+  /// @param count the number of points.
+  /// @param out where the coordinates go.
+  /// @param stride the distance between the two axes in `out` (≥ count).
+  /// @pre first + count ≤ 2^32, stride ≥ count, and the points built (a power of two ≥
+  ///      first + count, 16 bytes and the construction's 8 each) fit in this machine's
+  ///      memory (throws freqmc::invalid_argument).
+  void fill(std::uint64_t first, std::size_t count, double* out, std::size_t stride) {
+    constexpr std::uint64_t kMax = std::uint64_t{1} << detail::kPmjMaxLevel;
+    if (first > kMax || count > kMax - first)
+      detail::fail("the PMJ02 sequence has 2^", detail::kPmjMaxLevel, " points; points ", first, " + ", count,
+                   " asked for more");
+    if (stride < count) detail::fail("Pmj02Stream::fill: stride ", stride, " < count ", count);
+    if (count == 0) return;
+    const auto end = static_cast<std::size_t>(first + count);
+    if (end > built_.size()) {
+      std::size_t target = end;  // the whole levels it takes: the next power of two
+      while ((target & (target - 1)) != 0) target += target & (0 - target);
+      detail::check_allocation(target, 3 * sizeof(std::uint64_t), "a PMJ02 stream");
+      built_.extend(end);
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      out[i] = static_cast<double>(built_.x(static_cast<std::size_t>(first) + i)) * 0x1.0p-53;
+      out[stride + i] = static_cast<double>(built_.y(static_cast<std::size_t>(first) + i)) * 0x1.0p-53;
+    }
+  }
+  /// Starts over with realization r, keeping the memory.
+  /// @param realization the realization r.
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  void restart(std::uint64_t realization) {
+    (void)RandomStream(seed_, realization);
+    realization_ = realization;
+    built_ = detail::Pmj02Sequence(seed_, realization, built_.take_x(), built_.take_y());
+  }
+  /// @return the realization r.
+  std::uint64_t realization() const noexcept { return realization_; }
+  /// @return how many points are built (a power of two, or 0).
+  std::size_t built() const noexcept { return built_.size(); }
+
+ private:
+  std::uint64_t seed_, realization_;
+  detail::Pmj02Sequence built_;
+};
+
 /// Progressive multi-jittered (0,2) sequence (PMJ02, Christensen et al. 2018): every
 /// prefix of 2^L points is a (0, L, 2)-net in base 2 — one point in each elementary
 /// interval 2^−i × 2^−(L−i), i = 0 … L. Any N ≤ 2^32; progressive.
@@ -118,6 +177,11 @@ struct Pmj02 {
     detail::pmj_checked_generate(detail::PmjVariant::zero_two, seed, realization, N, X, Y);
     return detail::pmj_pattern(X, Y);
   }
+  /// Realization r, read progressively (what run_sweep's one pass takes).
+  /// @param realization the realization r.
+  /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
+  /// @return the stream, nothing built yet.
+  Pmj02Stream stream(std::uint64_t realization = 0) const { return Pmj02Stream(seed, realization); }
 };
 
 /// The former name of Pmj<2>.

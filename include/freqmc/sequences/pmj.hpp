@@ -353,6 +353,79 @@ class Pmj02Walks {
   std::uint32_t walked_[kBatch] = {}, fixed_[kBatch] = {};  // walk values, other coordinates
 };
 
+/// PMJ02's construction, kept between calls: the points of (seed, realization) built
+/// level by level as far as they are asked for — what a sweep's one pass over a
+/// realization reads chunk by chunk (patterns::Pmj02::sequence), in O(N) rather than
+/// one construction per chunk. Point i does not depend on how far the sequence is
+/// built (the header comment), so every extension gives the same points as one
+/// construction of them all: those of pmj_generate(zero_two, seed, realization, …).
+class Pmj02Sequence {
+ public:
+  /// @param seed the sequence's seed.
+  /// @param realization its realization, ≤ 2^48 − 1.
+  /// @param x_storage, y_storage arrays whose memory the coordinates take (their
+  ///        contents are dropped): a caller's buffers, reused.
+  Pmj02Sequence(std::uint64_t seed, std::uint64_t realization, std::vector<std::uint64_t> x_storage = {},
+                std::vector<std::uint64_t> y_storage = {}) noexcept
+      : offsets_{seed, realization, 0}, choices_{seed, realization, 1}, X_(std::move(x_storage)), Y_(std::move(y_storage)) {
+    X_.clear();
+    Y_.clear();
+  }
+
+  /// Builds the points up to index count − 1, 1 ≤ count ≤ 2^32, if they are not built yet:
+  /// level after level, whole levels (the sequence then holds a power of two ≥ count),
+  /// or with whole_levels false the last level only as far as count.
+  void extend(std::size_t count, bool whole_levels = true) {
+    FREQMC_ASSERT(count >= 1 && count <= (std::size_t{1} << kPmjMaxLevel));
+    if (count <= size_) return;
+    std::size_t target = count;  // what the arrays will hold
+    if (whole_levels)
+      while ((target & (target - 1)) != 0) target += target & (0 - target);  // the next power of two
+    X_.reserve(target);
+    Y_.reserve(target);
+    if (size_ == 0) {
+      X_.assign(1, offsets_.at(0) >> (64 - kPmjBits));
+      Y_.assign(1, offsets_.at(1) >> (64 - kPmjBits));
+      size_ = 1;
+    }
+    while (size_ < count) {
+      // A level never resumes: a partial one (whole_levels false) is the last.
+      FREQMC_ASSERT((size_ & (size_ - 1)) == 0);
+      const int L = level_ + 1;
+      const std::size_t end = whole_levels || count >= 2 * size_ ? 2 * size_ : count;
+      X_.resize(end);
+      Y_.resize(end);
+      // The balanced choice, once per even level: x neighbour of t for every t, or y.
+      const bool swap_x = L % 2 == 0 && (choices_.at(static_cast<std::uint64_t>(L)) >> 63) != 0;
+      walks_.run(L, swap_x, size_, end, X_, Y_);
+      // Then the offsets inside the strata: values 2i and 2i + 1 of stream 0, block i.
+      const int jitter = kPmjBits - L;
+      for (std::size_t i = size_; i < end; ++i) {
+        const StreamBlock u = offsets_.block_at(i);
+        X_[i] = (X_[i] << jitter) | (u.even >> (64 - jitter));
+        Y_[i] = (Y_[i] << jitter) | (u.odd >> (64 - jitter));
+      }
+      size_ = end;
+      level_ = L;
+    }
+  }
+  /// The points built so far.
+  std::size_t size() const noexcept { return size_; }
+  /// Point i < size() as kPmjBits-bit integers: (x(i), y(i))·2^−53.
+  std::uint64_t x(std::size_t i) const noexcept { return X_[i]; }
+  std::uint64_t y(std::size_t i) const noexcept { return Y_[i]; }
+  /// The coordinates, moved out (the sequence is then empty).
+  std::vector<std::uint64_t> take_x() noexcept { return std::move(X_); }
+  std::vector<std::uint64_t> take_y() noexcept { return std::move(Y_); }
+
+ private:
+  StreamCursor offsets_, choices_;
+  std::vector<std::uint64_t> X_, Y_;
+  std::size_t size_ = 0;  // 2^level_ once a level is whole
+  int level_ = 0;
+  Pmj02Walks walks_;
+};
+
 /// The two progressive multi-jittered families of Christensen et al. (2018).
 enum class PmjVariant {
   multi_jittered,  ///< PMJ: stratified in 1-D and in the square (or 2:1) grids
@@ -370,31 +443,20 @@ enum class PmjVariant {
 inline void pmj_generate(PmjVariant variant, std::uint64_t seed, std::uint64_t realization, std::size_t count,
                          std::vector<std::uint64_t>& X, std::vector<std::uint64_t>& Y) {
   FREQMC_ASSERT(count >= 1 && count <= (std::size_t{1} << kPmjMaxLevel));
-  const StreamCursor offsets{seed, realization, 0}, choices_stream{seed, realization, 1};
-  StreamCursor choices = choices_stream;
+  if (variant == PmjVariant::zero_two) {
+    Pmj02Sequence sequence(seed, realization, std::move(X), std::move(Y));
+    sequence.extend(count, false);
+    X = sequence.take_x();
+    Y = sequence.take_y();
+    return;
+  }
+  const StreamCursor offsets{seed, realization, 0};
+  StreamCursor choices{seed, realization, 1};
   X.assign(count, 0);
   Y.assign(count, 0);
   X[0] = offsets.at(0) >> (64 - kPmjBits);
   Y[0] = offsets.at(1) >> (64 - kPmjBits);
   std::size_t size = 1;  // points placed, 2^(L−1) at the start of level L
-  if (variant == PmjVariant::zero_two) {
-    Pmj02Walks walks;
-    for (int L = 1; size < count; ++L) {
-      const std::size_t end = count < 2 * size ? count : 2 * size;
-      // The balanced choice, once per even level: x neighbour of t for every t, or y.
-      const bool swap_x = L % 2 == 0 && (choices_stream.at(static_cast<std::uint64_t>(L)) >> 63) != 0;
-      walks.run(L, swap_x, size, end, X, Y);
-      // Then the offsets inside the strata: values 2i and 2i + 1 of stream 0, block i.
-      const int jitter = kPmjBits - L;
-      for (std::size_t i = size; i < end; ++i) {
-        const StreamBlock u = offsets.block_at(i);
-        X[i] = (X[i] << jitter) | (u.even >> (64 - jitter));
-        Y[i] = (Y[i] << jitter) | (u.odd >> (64 - jitter));
-      }
-      size = end;
-    }
-    return;
-  }
 
   OccupiedStrata strata;
   std::vector<std::uint8_t> swap_x;  // even levels: per cell, 1 when point 2·4^j + t is t's x neighbour
