@@ -182,6 +182,15 @@ class Pmj02Walks {
   static constexpr int kSpan = 13;
   // Points walked together, shape after shape.
   static constexpr std::size_t kBatch = 256;
+  // How far ahead the ranking asks for the lines it will store to.
+  static constexpr std::size_t kAhead = 32;
+  static void prefetch_for_write(const void* address) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+    __builtin_prefetch(address, 1);
+#else
+    (void)address;
+#endif
+  }
 
   // An entry of the prefix ranked by one axis (its rank is its place): the point's
   // index (bits 32 …), its digit M + 1 on that axis (bit 31), and the top 31 bits of its
@@ -198,6 +207,8 @@ class Pmj02Walks {
     const std::vector<std::uint64_t>& other_axis = axis == 0 ? Y : X;
     const int rank_shift = kPmjBits - M_;
     for (std::size_t i = 0; i < size_; ++i) {
+      // The ranks are a permutation: random stores, their lines asked for ahead.
+      if (i + kAhead < size_) prefetch_for_write(&ranked_[static_cast<std::size_t>(key_axis[i + kAhead] >> rank_shift)]);
       const auto at = static_cast<std::size_t>(key_axis[i] >> rank_shift);
       ranked_[at] = (static_cast<std::uint64_t>(i) << 32) | (((key_axis[i] >> (rank_shift - 1)) & 1u) << 31) |
                     (other_axis[i] >> (kPmjBits - 31));
@@ -234,6 +245,9 @@ class Pmj02Walks {
   std::size_t push(std::size_t n, std::size_t j, std::uint64_t qx, std::uint64_t qy, int axis,
                    std::vector<std::uint64_t>& X, std::vector<std::uint64_t>& Y) {
     if (j >= end_) return n;
+    // Its stratum is stored at X[j] or Y[j] after the batch's walks: a random store
+    // whose line is asked for now.
+    prefetch_for_write(axis == 0 ? &X[j] : &Y[j]);
     point_[n] = j;
     walked_[n] = static_cast<std::uint32_t>(axis == 0 ? qx : qy);  // the walk's value, c bits to L
     fixed_[n] = static_cast<std::uint32_t>(axis == 0 ? qy : qx);   // the other coordinate's c bits
