@@ -142,7 +142,7 @@ class Pmj02Stream {
   void restart(std::uint64_t realization) {
     (void)RandomStream(seed_, realization);
     realization_ = realization;
-    built_ = detail::Pmj02Sequence(seed_, realization, built_.take_x(), built_.take_y());
+    built_.restart(seed_, realization);
   }
   /// @return the realization r.
   std::uint64_t realization() const noexcept { return realization_; }

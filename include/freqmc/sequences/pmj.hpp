@@ -423,6 +423,16 @@ class Pmj02Sequence {
       level_ = L;
     }
   }
+  /// Starts over with (seed, realization), nothing built, keeping the memory (the
+  /// coordinates' and the walks' arrays).
+  void restart(std::uint64_t seed, std::uint64_t realization) noexcept {
+    offsets_ = {seed, realization, 0};
+    choices_ = {seed, realization, 1};
+    X_.clear();
+    Y_.clear();
+    size_ = 0;
+    level_ = 0;
+  }
   /// The points built so far.
   std::size_t size() const noexcept { return size_; }
   /// Point i < size() as kPmjBits-bit integers: (x(i), y(i))·2^−53.
