@@ -336,3 +336,24 @@ TEST_CASE("error messages write doubles in the fewest digits that read back exac
     CHECK_THROWS_WITH(detail::rethrow_with(e, "outer ", 7), "freqmc: outer 7: inner 0.25");
   }
 }
+
+TEST_CASE("large arrays of the constructions are on 2 MiB boundaries, small ones as usual", "[core][memory]") {
+  // (On Linux, where such arrays are marked for huge pages; whether the kernel gives
+  // them is its setting. Elsewhere every array comes from std::allocator.)
+  using Allocator = detail::LargePageAllocator<std::uint64_t>;
+  constexpr std::size_t huge = Allocator::kHugePage / sizeof(std::uint64_t);
+  std::vector<std::uint64_t, Allocator> large(huge + 3);
+  for (std::size_t i = 0; i < large.size(); ++i) large[i] = i * 0x9E3779B97F4A7C15ull;
+#if defined(__linux__)
+  CHECK(reinterpret_cast<std::uintptr_t>(large.data()) % Allocator::kHugePage == 0);
+#endif
+  // Growing moves the values (from a huge array to a larger one), shrinking to a small
+  // one too; every value survives.
+  large.resize(3 * huge);
+  for (std::size_t i = 0; i < huge + 3; ++i) REQUIRE(large[i] == i * 0x9E3779B97F4A7C15ull);
+  std::vector<std::uint64_t, Allocator> small(large.begin(), large.begin() + 100);
+  large.clear();
+  large.shrink_to_fit();
+  for (std::size_t i = 0; i < 100; ++i) REQUIRE(small[i] == i * 0x9E3779B97F4A7C15ull);
+  CHECK(Allocator() == detail::LargePageAllocator<double>());
+}

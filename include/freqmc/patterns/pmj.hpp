@@ -22,7 +22,7 @@ namespace detail {
 /// pmj_generate() after the checks of its arguments: N, the sequence's length, the
 /// memory of the arrays, the realization.
 inline void pmj_checked_generate(PmjVariant variant, std::uint64_t seed, std::uint64_t realization, std::size_t count,
-                                 std::vector<std::uint64_t>& X, std::vector<std::uint64_t>& Y) {
+                                 detail::PmjCoordinates& X, detail::PmjCoordinates& Y) {
   check_size(count);
   if (count > (std::size_t{1} << kPmjMaxLevel))
     fail("progressive multi-jittered sequences are limited to 2^", kPmjMaxLevel, " points; N = ", count);
@@ -34,7 +34,7 @@ inline void pmj_checked_generate(PmjVariant variant, std::uint64_t seed, std::ui
 }
 
 /// A pattern from kPmjBits-bit integer coordinates.
-inline SamplingPattern<2> pmj_pattern(const std::vector<std::uint64_t>& X, const std::vector<std::uint64_t>& Y) {
+inline SamplingPattern<2> pmj_pattern(const detail::PmjCoordinates& X, const detail::PmjCoordinates& Y) {
   PointMatrix<2> points(2, static_cast<Eigen::Index>(X.size()));
   for (std::size_t i = 0; i < X.size(); ++i) {
     points(0, static_cast<Eigen::Index>(i)) = static_cast<double>(X[i]) * 0x1.0p-53;
@@ -54,7 +54,7 @@ struct Pmj02Table {
 inline Pmj02Table pmj02_table(std::uint64_t seed, std::uint64_t realization, int log2_count) {
   if (log2_count < 0 || log2_count > kPmjMaxLevel)
     fail("pmj02_table: log2_count = ", log2_count, " must lie in [0, ", kPmjMaxLevel, "]");
-  std::vector<std::uint64_t> X, Y;
+  detail::PmjCoordinates X, Y;
   pmj_checked_generate(PmjVariant::zero_two, seed, realization, std::size_t{1} << log2_count, X, Y);
   Pmj02Table table;
   table.x.resize(X.size());
@@ -89,7 +89,7 @@ struct Pmj {
   /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
   /// @return the first N points of the sequence, weights 1/N.
   SamplingPattern<2> operator()(std::size_t N, std::uint64_t realization = 0) const {
-    std::vector<std::uint64_t> X, Y;
+    detail::PmjCoordinates X, Y;
     detail::pmj_checked_generate(detail::PmjVariant::multi_jittered, seed, realization, N, X, Y);
     return detail::pmj_pattern(X, Y);
   }
@@ -173,7 +173,7 @@ struct Pmj02 {
   /// @pre realization ≤ RandomStream::max_realization (throws freqmc::invalid_argument).
   /// @return the first N points of the sequence, weights 1/N.
   SamplingPattern<2> operator()(std::size_t N, std::uint64_t realization = 0) const {
-    std::vector<std::uint64_t> X, Y;
+    detail::PmjCoordinates X, Y;
     detail::pmj_checked_generate(detail::PmjVariant::zero_two, seed, realization, N, X, Y);
     return detail::pmj_pattern(X, Y);
   }

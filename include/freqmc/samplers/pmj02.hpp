@@ -41,7 +41,7 @@ const Pmj02SharedTable& pmj02_table_of_level() {
   // language's guarantee, no <mutex> in every includer), never destroyed. The
   // generator's own integers: no round trip through doubles.
   static const Pmj02SharedTable table = [] {
-    std::vector<std::uint64_t> X, Y;
+    detail::PmjCoordinates X, Y;
     pmj_generate(PmjVariant::zero_two, 0, 0, std::size_t{1} << Level, X, Y);
     auto* xy = new std::uint64_t[2 * X.size()];
     for (std::size_t i = 0; i < X.size(); ++i) {

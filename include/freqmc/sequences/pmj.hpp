@@ -60,6 +60,7 @@
 
 #include "freqmc/sequences/bits.hpp"
 #include "freqmc/sequences/config.hpp"
+#include "freqmc/sequences/large_pages.hpp"
 #include "freqmc/sequences/philox.hpp"
 
 #if defined(__AVX2__)
@@ -78,6 +79,10 @@ inline constexpr int kPmjBits = 53;
 /// The longest sequence generated: 2^32 points (a coordinate then keeps 21 random
 /// bits below its 1-D stratum).
 inline constexpr int kPmjMaxLevel = 32;
+
+/// Arrays of coordinates (and the rankings of them): large, and stored to at random
+/// places, so on huge pages where the OS gives them (large_pages.hpp).
+using PmjCoordinates = std::vector<std::uint64_t, LargePageAllocator<std::uint64_t>>;
 
 /// Position of the r-th set bit (from 0) of w, which has more than r set bits.
 inline int select_bit64(std::uint64_t w, int r) noexcept {
@@ -156,8 +161,8 @@ class Pmj02Walks {
  public:
   /// The x strata (L bits) of the new points into X[size … end), the y strata into
   /// Y[size … end); X[0 … size), Y[0 … size) are the prefix (kPmjBits-bit integers).
-  void run(int L, bool swap_x, std::size_t size, std::size_t end, std::vector<std::uint64_t>& X,
-           std::vector<std::uint64_t>& Y) {
+  void run(int L, bool swap_x, std::size_t size, std::size_t end, PmjCoordinates& X,
+           PmjCoordinates& Y) {
     M_ = L - 1;
     c_ = (L + 1) / 2;
     int p = M_ - kSpan;
@@ -199,12 +204,12 @@ class Pmj02Walks {
   static std::uint64_t own_digit(std::uint64_t entry) noexcept { return (entry >> 31) & 1u; }
 
   // axis 0: the x walk, buckets by x; axis 1: the y walk, buckets by y.
-  void walk_axis(int axis, std::vector<std::uint64_t>& X, std::vector<std::uint64_t>& Y) {
-    const std::vector<std::uint64_t>& key_axis = axis == 0 ? X : Y;
+  void walk_axis(int axis, PmjCoordinates& X, PmjCoordinates& Y) {
+    const PmjCoordinates& key_axis = axis == 0 ? X : Y;
     // The prefix sorted by that axis: a (0, M, 2)-net has one point in each of the 2^M
     // strata of width 2^−M, so point i goes to the rank of its stratum, and bucket k
     // (the top p bits) is ranks [k·2^(M−p), (k+1)·2^(M−p)).
-    const std::vector<std::uint64_t>& other_axis = axis == 0 ? Y : X;
+    const PmjCoordinates& other_axis = axis == 0 ? Y : X;
     const int rank_shift = kPmjBits - M_;
     for (std::size_t i = 0; i < size_; ++i) {
       // The ranks are a permutation: random stores, their lines asked for ahead.
@@ -243,7 +248,7 @@ class Pmj02Walks {
 
   // Adds new point j in subquadrant (qx, qy) to the batch of n; a full batch is walked.
   std::size_t push(std::size_t n, std::size_t j, std::uint64_t qx, std::uint64_t qy, int axis,
-                   std::vector<std::uint64_t>& X, std::vector<std::uint64_t>& Y) {
+                   PmjCoordinates& X, PmjCoordinates& Y) {
     if (j >= end_) return n;
     // Its stratum is stored at X[j] or Y[j] after the batch's walks: a random store
     // whose line is asked for now.
@@ -258,7 +263,7 @@ class Pmj02Walks {
 
   // Walks the batch, shape after shape (the points' steps are independent, so the
   // loads of one shape overlap), then stores the strata.
-  void flush(std::size_t n, int axis, std::vector<std::uint64_t>& X, std::vector<std::uint64_t>& Y) {
+  void flush(std::size_t n, int axis, PmjCoordinates& X, PmjCoordinates& Y) {
     const std::size_t whole = std::min(kBatch, (n + 7) / 8 * 8);  // whole vectors of 8
     for (std::size_t i = n; i < whole; ++i) walked_[i] = fixed_[i] = 0;
     if (axis == 0) {
@@ -361,7 +366,7 @@ class Pmj02Walks {
   int M_ = 0, c_ = 0, p_ = 0;
   bool odd_ = true, swap_x_ = false;
   std::size_t size_ = 0, end_ = 0, words_ = 1;
-  std::vector<std::uint64_t> ranked_;   // the prefix ranked by the walk's axis (other_head)
+  PmjCoordinates ranked_;   // the prefix ranked by the walk's axis (other_head)
   std::vector<std::uint32_t> table_;    // a bucket's share of every shape of the walk
   std::size_t point_[kBatch] = {};      // the batch: new points' indices,
   std::uint32_t walked_[kBatch] = {}, fixed_[kBatch] = {};  // walk values, other coordinates
@@ -379,8 +384,8 @@ class Pmj02Sequence {
   /// @param realization its realization, ≤ 2^48 − 1.
   /// @param x_storage, y_storage arrays whose memory the coordinates take (their
   ///        contents are dropped): a caller's buffers, reused.
-  Pmj02Sequence(std::uint64_t seed, std::uint64_t realization, std::vector<std::uint64_t> x_storage = {},
-                std::vector<std::uint64_t> y_storage = {}) noexcept
+  Pmj02Sequence(std::uint64_t seed, std::uint64_t realization, PmjCoordinates x_storage = {},
+                PmjCoordinates y_storage = {}) noexcept
       : offsets_{seed, realization, 0}, choices_{seed, realization, 1}, X_(std::move(x_storage)), Y_(std::move(y_storage)) {
     X_.clear();
     Y_.clear();
@@ -439,12 +444,12 @@ class Pmj02Sequence {
   std::uint64_t x(std::size_t i) const noexcept { return X_[i]; }
   std::uint64_t y(std::size_t i) const noexcept { return Y_[i]; }
   /// The coordinates, moved out (the sequence is then empty).
-  std::vector<std::uint64_t> take_x() noexcept { return std::move(X_); }
-  std::vector<std::uint64_t> take_y() noexcept { return std::move(Y_); }
+  PmjCoordinates take_x() noexcept { return std::move(X_); }
+  PmjCoordinates take_y() noexcept { return std::move(Y_); }
 
  private:
   StreamCursor offsets_, choices_;
-  std::vector<std::uint64_t> X_, Y_;
+  PmjCoordinates X_, Y_;
   std::size_t size_ = 0;  // 2^level_ once a level is whole
   int level_ = 0;
   Pmj02Walks walks_;
@@ -465,7 +470,7 @@ enum class PmjVariant {
 /// for level L; PMJ: read in the order of the points, which is the order of generation,
 /// so a point depends only on the points before it).
 inline void pmj_generate(PmjVariant variant, std::uint64_t seed, std::uint64_t realization, std::size_t count,
-                         std::vector<std::uint64_t>& X, std::vector<std::uint64_t>& Y) {
+                         PmjCoordinates& X, PmjCoordinates& Y) {
   FREQMC_ASSERT(count >= 1 && count <= (std::size_t{1} << kPmjMaxLevel));
   if (variant == PmjVariant::zero_two) {
     Pmj02Sequence sequence(seed, realization, std::move(X), std::move(Y));
