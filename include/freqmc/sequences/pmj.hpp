@@ -328,14 +328,7 @@ class Pmj02Walks {
         }
         continue;
       }
-      const std::size_t half = std::size_t{1} << (M_ - s - 1);
-      for (std::size_t g = first; g < last; g += 2 * half) {
-        const std::uint64_t a = (g >> (M_ - s)) & mask;
-        for (std::size_t r = g + half; r < g + 2 * half; ++r) {
-          const std::uint64_t local = (other_head(ranked_[r], M_ - s) << low) | a;
-          shape[local >> 5] |= std::uint32_t{1} << (local & 31);
-        }
-      }
+      record_second_halves(first, last, M_ - s - 1, low, shape);
     }
   }
   // By y: shape s ∈ [0, M − c] groups 2^s ranks by their top M − s bits of y, digit
@@ -352,14 +345,21 @@ class Pmj02Walks {
         }
         continue;
       }
-      const std::size_t half = std::size_t{1} << (s - 1);
-      for (std::size_t g = first; g < last; g += 2 * half) {
-        const std::uint64_t b = (g >> s) & mask;
-        for (std::size_t r = g + half; r < g + 2 * half; ++r) {
-          const std::uint64_t local = (other_head(ranked_[r], s) << low) | b;
-          shape[local >> 5] |= std::uint32_t{1} << (local & 31);
-        }
-      }
+      record_second_halves(first, last, s - 1, low, shape);
+    }
+  }
+  // Both: the ranks of [first, last) in groups of 2^(k+1) (the group of rank r is its
+  // bits above k; first is a multiple of the group), the second half of each group (bit
+  // k of the rank set) setting bit (the top k + 1 bits of the other coordinate) << low
+  // | (the group mod 2^low). One loop over the second halves' ranks, q → r (no loop
+  // per group, which is one rank long for k = 0).
+  void record_second_halves(std::size_t first, std::size_t last, int k, int low, std::uint32_t* shape) noexcept {
+    const std::uint64_t mask = (std::uint64_t{1} << low) - 1;
+    const std::size_t half = std::size_t{1} << k;
+    for (std::size_t q = 0; q < (last - first) / 2; ++q) {
+      const std::size_t r = first + ((q >> k) << (k + 1)) + half + (q & (half - 1));
+      const std::uint64_t local = (other_head(ranked_[r], k + 1) << low) | ((r >> (k + 1)) & mask);
+      shape[local >> 5] |= std::uint32_t{1} << (local & 31);
     }
   }
 
