@@ -8,12 +8,12 @@
 // and marked MADV_HUGEPAGE: where transparent huge pages are enabled "always" or
 // "madvise" (/sys/kernel/mm/transparent_hugepage/enabled), the kernel backs it with
 // 2 MiB pages; where they are "never", nothing changes. Smaller arrays, and every
-// array elsewhere, come from std::allocator. Only memory and speed differ, never a
-// value.
+// array elsewhere, come from plain operator new (as std::allocator's do: <memory> is
+// not included, which would cost every includer of the samplers 0.05 s of g++). Only
+// memory and speed differ, never a value.
 #pragma once
 
 #include <cstddef>
-#include <memory>
 #include <new>
 
 #if defined(__linux__)
@@ -32,30 +32,33 @@ struct LargePageAllocator {
   static constexpr std::size_t kHugePage = std::size_t{1} << 21;
 
   LargePageAllocator() noexcept = default;
+  /// @return the largest n allocate() takes: what fits in half the address space.
+  static constexpr std::size_t max_size() noexcept { return (std::size_t(-1) / 2) / sizeof(T); }
   template <class U>
   LargePageAllocator(const LargePageAllocator<U>&) noexcept {}
 
   T* allocate(std::size_t n) {
+    // n ≤ max_size() (std::vector's check before it asks): n·sizeof(T) rounded up to
+    // whole 2 MiB pages does not wrap.
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (n >= kHugePage / sizeof(T) && n <= (std::size_t(-1) - kHugePage) / sizeof(T)) {
-      // Aligned operator new: it throws (or, without exceptions, ends the program)
-      // where memory runs out, as std::allocator does.
+    if (n >= kHugePage / sizeof(T)) {
       const std::size_t bytes = whole_pages(n);
       void* p = ::operator new(bytes, std::align_val_t{kHugePage});
       (void)madvise(p, bytes, MADV_HUGEPAGE);  // a hint: refused, the pages stay small
       return static_cast<T*>(p);
     }
 #endif
-    return std::allocator<T>().allocate(n);
+    return static_cast<T*>(::operator new(n * sizeof(T)));
   }
   void deallocate(T* p, std::size_t n) noexcept {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (n >= kHugePage / sizeof(T) && n <= (std::size_t(-1) - kHugePage) / sizeof(T)) {
+    if (n >= kHugePage / sizeof(T)) {
       ::operator delete(p, std::align_val_t{kHugePage});
       return;
     }
 #endif
-    std::allocator<T>().deallocate(p, n);
+    (void)n;
+    ::operator delete(p);
   }
 
  private:
