@@ -15,7 +15,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -201,3 +204,23 @@ TEST_CASE("a block's first samples and dimensions are its own, whatever block th
   for (std::size_t i = 0; i < 16; ++i)
     for (std::size_t d = 0; d < 5; ++d) REQUIRE(bits_of(wide[i * 13 + d]) == bits_of(narrow[i * 5 + d]));
 }
+
+#if FREQMC_CPU_DISPATCH && defined(__linux__)
+TEST_CASE("the fill's CPU check says what the kernel says of the CPU", "[samplers][draws][fill]") {
+  // Linux lists a CPU's AVX2 among its flags only where the kernel also saves the
+  // 256-bit registers: the same question __builtin_cpu_supports answers.
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  REQUIRE(cpuinfo.good());
+  std::string line;
+  bool found = false, listed = false;
+  while (std::getline(cpuinfo, line))
+    if (line.rfind("flags", 0) == 0) {
+      std::istringstream words(line.substr(line.find(':') + 1));
+      for (std::string w; words >> w;) listed = listed || w == "avx2";
+      found = true;
+      break;
+    }
+  REQUIRE(found);
+  CHECK(detail::cpu_runs_avx2() == listed);
+}
+#endif
