@@ -126,9 +126,8 @@ class Pmj02Stream {
     if (count == 0) return;
     const auto end = static_cast<std::size_t>(first + count);
     if (end > built_.size()) {
-      std::size_t target = end;  // the whole levels it takes: the next power of two
-      while ((target & (target - 1)) != 0) target += target & (0 - target);
-      detail::check_allocation(target, 3 * sizeof(std::uint64_t), "a PMJ02 stream");
+      detail::check_allocation(detail::Pmj02Sequence::whole_levels_of(end), 3 * sizeof(std::uint64_t),
+                               "a PMJ02 stream");
       built_.extend(end);
     }
     for (std::size_t i = 0; i < count; ++i) {

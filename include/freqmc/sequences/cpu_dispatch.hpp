@@ -29,7 +29,7 @@
 /// 1 where block draws are built for AVX2 besides the build's target, and chosen at
 /// run time (see the file comment); 0 otherwise.
 #define FREQMC_CPU_DISPATCH 1
-/// The attribute that compiles a function for AVX2 and FMA (only where
+/// The attribute that compiles a function for AVX2, without FMA (only where
 /// FREQMC_CPU_DISPATCH is 1).
 #define FREQMC_TARGET_AVX2 __attribute__((target("avx2")))
 #else

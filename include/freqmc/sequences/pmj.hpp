@@ -374,16 +374,17 @@ class Pmj02Walks {
 
 /// PMJ02's construction, kept between calls: the points of (seed, realization) built
 /// level by level as far as they are asked for — what a sweep's one pass over a
-/// realization reads chunk by chunk (patterns::Pmj02::sequence), in O(N) rather than
-/// one construction per chunk. Point i does not depend on how far the sequence is
-/// built (the header comment), so every extension gives the same points as one
-/// construction of them all: those of pmj_generate(zero_two, seed, realization, …).
+/// realization reads chunk by chunk (patterns::Pmj02Stream), in O(N) rather than one
+/// construction per chunk. Point i does not depend on how far the sequence is built
+/// (the header comment), so every extension gives the same points as one construction
+/// of them all: those of pmj_generate(zero_two, seed, realization, …).
 class Pmj02Sequence {
  public:
   /// @param seed the sequence's seed.
   /// @param realization its realization, ≤ 2^48 − 1.
-  /// @param x_storage, y_storage arrays whose memory the coordinates take (their
-  ///        contents are dropped): a caller's buffers, reused.
+  /// @param x_storage arrays whose memory the coordinates take (their contents are
+  ///        dropped): a caller's buffers, reused.
+  /// @param y_storage the same for y.
   Pmj02Sequence(std::uint64_t seed, std::uint64_t realization, PmjCoordinates x_storage = {},
                 PmjCoordinates y_storage = {}) noexcept
       : offsets_{seed, realization, 0}, choices_{seed, realization, 1}, X_(std::move(x_storage)), Y_(std::move(y_storage)) {
@@ -391,41 +392,44 @@ class Pmj02Sequence {
     Y_.clear();
   }
 
+  /// How many points extend(count) builds in whole levels: the power of two ≥ count.
+  static std::size_t whole_levels_of(std::size_t count) noexcept {
+    std::size_t n = count;
+    while ((n & (n - 1)) != 0) n += n & (0 - n);  // its lowest set bit added, until one is left
+    return n;
+  }
+
   /// Builds the points up to index count − 1, 1 ≤ count ≤ 2^32, if they are not built yet:
-  /// level after level, whole levels (the sequence then holds a power of two ≥ count),
+  /// level after level, whole levels (the sequence then holds whole_levels_of(count)),
   /// or with whole_levels false the last level only as far as count.
   void extend(std::size_t count, bool whole_levels = true) {
     FREQMC_ASSERT(count >= 1 && count <= (std::size_t{1} << kPmjMaxLevel));
-    if (count <= size_) return;
-    std::size_t target = count;  // what the arrays will hold
-    if (whole_levels)
-      while ((target & (target - 1)) != 0) target += target & (0 - target);  // the next power of two
+    if (count <= X_.size()) return;
+    const std::size_t target = whole_levels ? whole_levels_of(count) : count;
     X_.reserve(target);
     Y_.reserve(target);
-    if (size_ == 0) {
+    if (X_.empty()) {
       X_.assign(1, offsets_.at(0) >> (64 - kPmjBits));
       Y_.assign(1, offsets_.at(1) >> (64 - kPmjBits));
-      size_ = 1;
     }
-    while (size_ < count) {
-      // A level never resumes: a partial one (whole_levels false) is the last.
-      FREQMC_ASSERT((size_ & (size_ - 1)) == 0);
-      const int L = level_ + 1;
-      const std::size_t end = whole_levels || count >= 2 * size_ ? 2 * size_ : count;
+    for (std::size_t size = X_.size(); size < count; size = X_.size()) {
+      // A level never resumes: a partial one (whole_levels false) is the last. The
+      // prefix of 2^(L−1) points is extended to level L.
+      FREQMC_ASSERT((size & (size - 1)) == 0);
+      const int L = trailing_zeros64(size) + 1;
+      const std::size_t end = whole_levels || count >= 2 * size ? 2 * size : count;
       X_.resize(end);
       Y_.resize(end);
       // The balanced choice, once per even level: x neighbour of t for every t, or y.
       const bool swap_x = L % 2 == 0 && (choices_.at(static_cast<std::uint64_t>(L)) >> 63) != 0;
-      walks_.run(L, swap_x, size_, end, X_, Y_);
+      walks_.run(L, swap_x, size, end, X_, Y_);
       // Then the offsets inside the strata: values 2i and 2i + 1 of stream 0, block i.
       const int jitter = kPmjBits - L;
-      for (std::size_t i = size_; i < end; ++i) {
+      for (std::size_t i = size; i < end; ++i) {
         const StreamBlock u = offsets_.block_at(i);
         X_[i] = (X_[i] << jitter) | (u.even >> (64 - jitter));
         Y_[i] = (Y_[i] << jitter) | (u.odd >> (64 - jitter));
       }
-      size_ = end;
-      level_ = L;
     }
   }
   /// Starts over with (seed, realization), nothing built, keeping the memory (the
@@ -435,23 +439,23 @@ class Pmj02Sequence {
     choices_ = {seed, realization, 1};
     X_.clear();
     Y_.clear();
-    size_ = 0;
-    level_ = 0;
   }
   /// The points built so far.
-  std::size_t size() const noexcept { return size_; }
+  std::size_t size() const noexcept { return X_.size(); }
   /// Point i < size() as kPmjBits-bit integers: (x(i), y(i))·2^−53.
   std::uint64_t x(std::size_t i) const noexcept { return X_[i]; }
   std::uint64_t y(std::size_t i) const noexcept { return Y_[i]; }
-  /// The coordinates, moved out (the sequence is then empty).
-  PmjCoordinates take_x() noexcept { return std::move(X_); }
-  PmjCoordinates take_y() noexcept { return std::move(Y_); }
+  /// The coordinates, moved out into X and Y; the sequence is then empty.
+  void take(PmjCoordinates& X, PmjCoordinates& Y) noexcept {
+    X = std::move(X_);
+    Y = std::move(Y_);
+    X_.clear();
+    Y_.clear();
+  }
 
  private:
   StreamCursor offsets_, choices_;
-  PmjCoordinates X_, Y_;
-  std::size_t size_ = 0;  // 2^level_ once a level is whole
-  int level_ = 0;
+  PmjCoordinates X_, Y_;  // the points built: a prefix of 2^level points, or (the last) part of a level
   Pmj02Walks walks_;
 };
 
@@ -475,8 +479,7 @@ inline void pmj_generate(PmjVariant variant, std::uint64_t seed, std::uint64_t r
   if (variant == PmjVariant::zero_two) {
     Pmj02Sequence sequence(seed, realization, std::move(X), std::move(Y));
     sequence.extend(count, false);
-    X = sequence.take_x();
-    Y = sequence.take_y();
+    sequence.take(X, Y);
     return;
   }
   const StreamCursor offsets{seed, realization, 0};
