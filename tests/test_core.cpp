@@ -4,7 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cctype>
+#include <iterator>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -68,6 +70,51 @@ TEST_CASE("a stream's block is its two values, from one Philox call", "[random]"
   const detail::StreamCursor cursor{7, 3, 2};
   CHECK(cursor.block_at(9).even == cursor.at(18));
   CHECK(cursor.block_at(9).odd == cursor.at(19));
+}
+
+TEST_CASE("consecutive blocks in SIMD lanes are the blocks one by one, on every path", "[random]") {
+  // Counts of 0 to 19 (whole vectors of 4 and 8 and the scalar rest), across the carry
+  // of the block's low word into word 3 (2^32 − 5 …), up to the last block, at the
+  // largest realization, for every domain and a seed with both words set.
+  const std::uint64_t last_block = detail::kMaxStreamIndex >> 1, seed = 0x0123456789ABCDEFull;
+  const std::uint64_t firsts[] = {0, 1, 12345, (std::uint64_t{1} << 32) - 5, last_block - 18};
+  auto check = [&](const char* path, auto&& blocks) {
+    for (const StreamDomain domain : {StreamDomain::pattern, StreamDomain::shift, StreamDomain::integrand})
+      for (const std::uint64_t realization : {std::uint64_t{3}, detail::kMaxStreamRealization})
+        for (const std::uint64_t first : firsts)
+          for (std::size_t count = 0; count <= 19; ++count) {
+            constexpr std::uint64_t sentinel = 0xA5A5A5A5A5A5A5A5ull;  // what no path may write over
+            std::uint64_t even[24], odd[24];
+            std::fill(std::begin(even), std::end(even), sentinel);
+            std::fill(std::begin(odd), std::end(odd), sentinel);
+            const std::size_t made = blocks(realization, domain, first, count, even, odd);
+            INFO(path << ": first " << first << ", count " << count);
+            for (std::size_t j = 0; j < made; ++j) {
+              const detail::StreamBlock b = detail::stream_block(seed, realization, 9, domain, first + j);
+              INFO("block " << j);
+              CHECK(even[j] == b.even);
+              CHECK(odd[j] == b.odd);
+            }
+            for (std::size_t j = made; j < 24; ++j) CHECK((even[j] == sentinel && odd[j] == sentinel));
+          }
+  };
+  check("stream_blocks", [&](std::uint64_t r, StreamDomain d, std::uint64_t first, std::size_t count, std::uint64_t* e, std::uint64_t* o) {
+    detail::stream_blocks(seed, r, 9, d, first, count, e, o);
+    return count;
+  });
+#if FREQMC_PHILOX_LANES
+  check("SSE2 lanes", [&](std::uint64_t r, StreamDomain d, std::uint64_t first, std::size_t count, std::uint64_t* e, std::uint64_t* o) {
+    detail::stream_blocks_sse2(seed, r, 9, d, first, count / 4, e, o);
+    return count / 4 * 4;
+  });
+#if defined(__AVX2__) || FREQMC_CPU_DISPATCH
+  if (FREQMC_CPU_DISPATCH == 0 || detail::cpu_runs_avx2())
+    check("AVX2 lanes", [&](std::uint64_t r, StreamDomain d, std::uint64_t first, std::size_t count, std::uint64_t* e, std::uint64_t* o) {
+      detail::stream_blocks_avx2(seed, r, 9, d, first, count / 8, e, o);
+      return count / 8 * 8;
+    });
+#endif
+#endif
 }
 
 TEST_CASE("uniform values have the moments of U(0,1) (α = 1e-6 per check)", "[random]") {

@@ -62,6 +62,7 @@
 #include "freqmc/sequences/config.hpp"
 #include "freqmc/sequences/large_pages.hpp"
 #include "freqmc/sequences/philox.hpp"
+#include "freqmc/sequences/philox_blocks.hpp"
 
 #if defined(__AVX2__)
 #include <immintrin.h>
@@ -423,12 +424,18 @@ class Pmj02Sequence {
       // The balanced choice, once per even level: x neighbour of t for every t, or y.
       const bool swap_x = L % 2 == 0 && (choices_.at(static_cast<std::uint64_t>(L)) >> 63) != 0;
       walks_.run(L, swap_x, size, end, X_, Y_);
-      // Then the offsets inside the strata: values 2i and 2i + 1 of stream 0, block i.
+      // Then the offsets inside the strata: values 2i and 2i + 1 of stream 0, block i,
+      // made in SIMD lanes a chunk at a time (philox_blocks.hpp).
       const int jitter = kPmjBits - L;
-      for (std::size_t i = size; i < end; ++i) {
-        const StreamBlock u = offsets_.block_at(i);
-        X_[i] = (X_[i] << jitter) | (u.even >> (64 - jitter));
-        Y_[i] = (Y_[i] << jitter) | (u.odd >> (64 - jitter));
+      constexpr std::size_t kChunk = 256;
+      std::uint64_t even[kChunk], odd[kChunk];
+      for (std::size_t i = size; i < end; i += kChunk) {
+        const std::size_t n = std::min(kChunk, end - i);
+        stream_blocks(offsets_.seed, offsets_.realization, offsets_.dimension, StreamDomain::pattern, i, n, even, odd);
+        for (std::size_t j = 0; j < n; ++j) {
+          X_[i + j] = (X_[i + j] << jitter) | (even[j] >> (64 - jitter));
+          Y_[i + j] = (Y_[i + j] << jitter) | (odd[j] >> (64 - jitter));
+        }
       }
     }
   }
