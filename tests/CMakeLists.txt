@@ -68,7 +68,15 @@ int main() {
   return _mm256_extract_epi32(_mm256_add_epi32(v, v), 7) == 6 ? 0 : 1;
 }]=] FREQMC_HOST_RUNS_AVX2)
   unset(CMAKE_REQUIRED_FLAGS)
-  if(FREQMC_HOST_RUNS_AVX2)
+  # A build whose own flags already give AVX2 (-march=native on an AVX2 CPU) compiles
+  # test_multi_jittered with those paths: a second binary would repeat it.
+  include(CheckCXXSourceCompiles)
+  check_cxx_source_compiles([=[
+#if !defined(__AVX2__)
+#error "not an AVX2 build"
+#endif
+int main() { return 0; }]=] FREQMC_BUILD_IS_AVX2)
+  if(FREQMC_HOST_RUNS_AVX2 AND NOT FREQMC_BUILD_IS_AVX2)
     add_executable(test_multi_jittered_avx2 test_multi_jittered.cpp)
     target_link_libraries(test_multi_jittered_avx2 PRIVATE freqmc::freqmc freqmc_project_options Catch2::Catch2WithMain)
     target_compile_options(test_multi_jittered_avx2 PRIVATE -mavx2)
@@ -197,9 +205,12 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/.git")
       -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${consumer_build}/fetch_content -DMODE=fetch_content
       -DCXX=${CMAKE_CXX_COMPILER}
       -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake")
-  set_tests_properties("consumer: FetchContent from a local clone" PROPERTIES TIMEOUT 600)
+  set_tests_properties("consumer: FetchContent from a local clone" PROPERTIES TIMEOUT 600 LABELS consumer)
 endif()
-set_tests_properties("consumer: find_package after install" "consumer: add_subdirectory" PROPERTIES TIMEOUT 600)
+# Labelled: the consumers build with the compiler alone (not this build's flags), so a
+# second build with the same compiler repeats them (.ci/run leaves them out there).
+set_tests_properties("consumer: find_package after install" "consumer: add_subdirectory" PROPERTIES TIMEOUT 600
+  LABELS consumer)
 
 # ---- Slurm (tests/slurm/) ---------------------------------------------------------------
 # A sweep sharded over a Slurm array and merged, on a single-node cluster the test starts

@@ -529,9 +529,10 @@ TEST_CASE("cli: a sweep periodizes a non-periodic integrand: the baker's transfo
   REQUIRE(alpha.count("exp@baker") == 1);
   CHECK(alpha["exp"] > 1.5);
   CHECK(alpha["exp@baker"] - alpha["exp"] > 1.2);
-  // error says when the tail is the boundary's.
+  // error says when the tail is the boundary's (K = 64: the quarter disk's 513² coefficients
+  // at its default K = 256 take a minute and more, each a Gauss–Legendre integral).
   REQUIRE(s.run("generate sobol_owen -n 256 -o q.npy").code == 0);
-  const Run quarter = s.run("error q.npy -f quarter_disk");
+  const Run quarter = s.run("error q.npy -f quarter_disk -K 64");
   CHECK(quarter.code == 0);
   CHECK(quarter.out.find("the tail is the boundary's") != std::string::npos);
   CHECK(s.run("error q.npy -f gaussian").out.find("boundary") == std::string::npos);
