@@ -31,19 +31,20 @@ enum class StreamDomain : std::uint8_t {
 
 namespace detail {
 
+/// Philox4x32's multipliers and Weyl increments (Salmon et al. 2011, table 2).
+inline constexpr std::uint32_t kPhiloxMul0 = 0xD2511F53u, kPhiloxMul1 = 0xCD9E8D57u;
+inline constexpr std::uint32_t kPhiloxWeyl0 = 0x9E3779B9u, kPhiloxWeyl1 = 0xBB67AE85u;
+
 /// One Philox4x32 block: 10 rounds on `counter` under `key`.
 FREQMC_HOST_DEVICE inline std::array<std::uint32_t, 4> philox4x32_10(std::array<std::uint32_t, 4> counter,
                                                                      std::array<std::uint32_t, 2> key) noexcept {
-  // Multipliers and Weyl increments from Salmon et al. (2011), table 2.
-  constexpr std::uint64_t kMul0 = 0xD2511F53u, kMul1 = 0xCD9E8D57u;
-  constexpr std::uint32_t kWeyl0 = 0x9E3779B9u, kWeyl1 = 0xBB67AE85u;
   for (int round = 0; round < 10; ++round) {
     if (round > 0) {
-      key[0] += kWeyl0;
-      key[1] += kWeyl1;
+      key[0] += kPhiloxWeyl0;
+      key[1] += kPhiloxWeyl1;
     }
-    const std::uint64_t p0 = kMul0 * counter[0];
-    const std::uint64_t p1 = kMul1 * counter[2];
+    const std::uint64_t p0 = std::uint64_t{kPhiloxMul0} * counter[0];
+    const std::uint64_t p1 = std::uint64_t{kPhiloxMul1} * counter[2];
     counter = {static_cast<std::uint32_t>(p1 >> 32) ^ counter[1] ^ key[0],
                static_cast<std::uint32_t>(p1),
                static_cast<std::uint32_t>(p0 >> 32) ^ counter[3] ^ key[1],
@@ -56,16 +57,22 @@ FREQMC_HOST_DEVICE inline std::array<std::uint32_t, 4> philox4x32_10(std::array<
 inline constexpr std::uint64_t kMaxStreamRealization = (std::uint64_t{1} << 48) - 1;
 inline constexpr std::uint64_t kMaxStreamIndex = (std::uint64_t{1} << 40) - 1;
 
+/// Word 3 of block `block`'s counter: the realization's high 16 bits, the block's bits
+/// 32 … 38 and the domain.
+FREQMC_HOST_DEVICE inline std::uint32_t stream_high_word(std::uint64_t realization, StreamDomain domain,
+                                                         std::uint64_t block) noexcept {
+  return static_cast<std::uint32_t>((realization >> 32) & 0xFFFFu) |
+         static_cast<std::uint32_t>(((block >> 32) & 0x7Fu) << 16) | (static_cast<std::uint32_t>(domain) << 24);
+}
+
 /// The four 32-bit words of block `block` ≤ 2^39 − 1 of the stream (seed, realization ≤
 /// 2^48 − 1, dimension, domain): value 2·block is words 0 and 1, value 2·block + 1
 /// words 2 and 3.
 FREQMC_HOST_DEVICE inline std::array<std::uint32_t, 4> stream_words(std::uint64_t seed, std::uint64_t realization,
                                                                     std::uint32_t dimension, StreamDomain domain,
                                                                     std::uint64_t block) noexcept {
-  const auto high = static_cast<std::uint32_t>((realization >> 32) & 0xFFFFu) |
-                    static_cast<std::uint32_t>(((block >> 32) & 0x7Fu) << 16) |
-                    (static_cast<std::uint32_t>(domain) << 24);
-  return philox4x32_10({static_cast<std::uint32_t>(block), dimension, static_cast<std::uint32_t>(realization), high},
+  return philox4x32_10({static_cast<std::uint32_t>(block), dimension, static_cast<std::uint32_t>(realization),
+                        stream_high_word(realization, domain, block)},
                        {static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)});
 }
 

@@ -35,18 +35,7 @@
 namespace freqmc {
 namespace detail {
 
-/// Word 3 of block `block`'s counter (stream_words): the realization's high 16 bits,
-/// the block's bits 32 … 38 and the domain.
-FREQMC_HOST_DEVICE inline std::uint32_t stream_high_word(std::uint64_t realization, StreamDomain domain,
-                                                         std::uint64_t block) noexcept {
-  return static_cast<std::uint32_t>((realization >> 32) & 0xFFFFu) |
-         static_cast<std::uint32_t>(((block >> 32) & 0x7Fu) << 16) | (static_cast<std::uint32_t>(domain) << 24);
-}
-
 #if FREQMC_PHILOX_LANES
-// Philox's constants (Salmon et al. 2011, table 2), as in philox4x32_10.
-inline constexpr std::uint32_t kPhiloxMul0 = 0xD2511F53u, kPhiloxMul1 = 0xCD9E8D57u;
-inline constexpr std::uint32_t kPhiloxWeyl0 = 0x9E3779B9u, kPhiloxWeyl1 = 0xBB67AE85u;
 
 /// Blocks [first, first + 4·groups) into even/odd (SSE2 lanes: 4 blocks a vector).
 inline void stream_blocks_sse2(std::uint64_t seed, std::uint64_t realization, std::uint32_t dimension,
