@@ -427,10 +427,10 @@ class Pmj02Sequence {
       // Then the offsets inside the strata: values 2i and 2i + 1 of stream 0, block i,
       // made in SIMD lanes a chunk at a time (philox_blocks.hpp).
       const int jitter = kPmjBits - L;
-      constexpr std::size_t kChunk = 256;
-      std::uint64_t even[kChunk], odd[kChunk];
-      for (std::size_t i = size; i < end; i += kChunk) {
-        const std::size_t n = std::min(kChunk, end - i);
+      constexpr std::size_t kOffsetChunk = 256;
+      std::uint64_t even[kOffsetChunk], odd[kOffsetChunk];
+      for (std::size_t i = size; i < end; i += kOffsetChunk) {
+        const std::size_t n = std::min(kOffsetChunk, end - i);
         stream_blocks(offsets_.seed, offsets_.realization, offsets_.dimension, StreamDomain::pattern, i, n, even, odd);
         for (std::size_t j = 0; j < n; ++j) {
           X_[i + j] = (X_[i + j] << jitter) | (even[j] >> (64 - jitter));
