@@ -108,7 +108,12 @@ TEST_CASE("consecutive blocks in SIMD lanes are the blocks one by one, on every 
     return count / 4 * 4;
   });
 #if defined(__AVX2__) || FREQMC_CPU_DISPATCH
-  if (FREQMC_CPU_DISPATCH == 0 || detail::cpu_runs_avx2())
+#if FREQMC_CPU_DISPATCH
+  const bool runs_avx2 = detail::cpu_runs_avx2();
+#else
+  const bool runs_avx2 = true;  // a build for AVX2
+#endif
+  if (runs_avx2)
     check("AVX2 lanes", [&](std::uint64_t r, StreamDomain d, std::uint64_t first, std::size_t count, std::uint64_t* e, std::uint64_t* o) {
       detail::stream_blocks_avx2(seed, r, 9, d, first, count / 8, e, o);
       return count / 8 * 8;
