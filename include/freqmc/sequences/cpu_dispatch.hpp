@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // freqmc/sequences/cpu_dispatch.hpp — which vector instructions the running CPU has:
-// the runtime dispatch of the samplers' block draws (samplers/draws.hpp, fill()).
+// the runtime dispatch of the samplers' block draws (samplers/draws.hpp, fill()) and of
+// Philox blocks in SIMD lanes (philox_blocks.hpp).
 //
 // A renderer or a distribution ships one binary, built for generic x86-64 (SSE2). The
 // samplers' 32-bit hashes vectorize in SSE2 only at a high price (SSE2 has no 32-bit
