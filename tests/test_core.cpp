@@ -67,9 +67,6 @@ TEST_CASE("a stream's block is its two values, from one Philox call", "[random]"
   const detail::StreamBlock zero = detail::stream_block(0, 0, 0, StreamDomain::pattern, 0);
   CHECK(zero.even == 0x6627e8d5e169c58dull);
   CHECK(zero.odd == 0xbc57ac4c9b00dbd8ull);
-  const detail::StreamCursor cursor{7, 3, 2};
-  CHECK(cursor.block_at(9).even == cursor.at(18));
-  CHECK(cursor.block_at(9).odd == cursor.at(19));
 }
 
 TEST_CASE("consecutive blocks in SIMD lanes are the blocks one by one, on every path", "[random]") {

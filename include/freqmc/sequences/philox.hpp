@@ -131,10 +131,6 @@ struct StreamCursor {
   FREQMC_HOST_DEVICE std::uint64_t at(std::uint64_t index) const FREQMC_NOEXCEPT {
     return stream_bits(seed, realization, dimension, StreamDomain::pattern, index);
   }
-  /// Values 2·block and 2·block + 1 at once (one Philox call).
-  FREQMC_HOST_DEVICE StreamBlock block_at(std::uint64_t block) const FREQMC_NOEXCEPT {
-    return stream_block(seed, realization, dimension, StreamDomain::pattern, block);
-  }
   FREQMC_HOST_DEVICE std::uint64_t bits() FREQMC_NOEXCEPT { return at(next++); }
   /// Uniform on [0, n), n ≥ 1 (bounded_draw).
   FREQMC_HOST_DEVICE std::uint64_t below(std::uint64_t n) FREQMC_NOEXCEPT {

@@ -70,9 +70,8 @@ inline void stream_blocks_sse2(std::uint64_t seed, std::uint64_t realization, st
       // (c0, c1, c2, c3) ← (hi(p1) ^ c1 ^ k0, lo(p1), hi(p0) ^ c3 ^ k1, lo(p0))
       c0 = _mm_xor_si128(_mm_xor_si128(hi1, c1), _mm_set1_epi32(static_cast<int>(k0)));
       c1 = lo1;
-      const __m128i c2_next = _mm_xor_si128(_mm_xor_si128(hi0, c3), _mm_set1_epi32(static_cast<int>(k1)));
+      c2 = _mm_xor_si128(_mm_xor_si128(hi0, c3), _mm_set1_epi32(static_cast<int>(k1)));
       c3 = lo0;
-      c2 = c2_next;
     }
     // even = (c0 << 32) | c1, odd = (c2 << 32) | c3, lane by lane.
     _mm_storeu_si128(reinterpret_cast<__m128i*>(even + 4 * g), _mm_unpacklo_epi32(c1, c0));
@@ -121,9 +120,8 @@ FREQMC_PHILOX_AVX2_TARGET inline void stream_blocks_avx2(std::uint64_t seed, std
       const __m256i lo1 = _mm256_blend_epi32(p1e, _mm256_slli_epi64(p1o, 32), 0xAA);
       c0 = _mm256_xor_si256(_mm256_xor_si256(hi1, c1), _mm256_set1_epi32(static_cast<int>(k0)));
       c1 = lo1;
-      const __m256i c2_next = _mm256_xor_si256(_mm256_xor_si256(hi0, c3), _mm256_set1_epi32(static_cast<int>(k1)));
+      c2 = _mm256_xor_si256(_mm256_xor_si256(hi0, c3), _mm256_set1_epi32(static_cast<int>(k1)));
       c3 = lo0;
-      c2 = c2_next;
     }
     // Interleaving works within 128-bit halves: lanes (0, 1, 4, 5) and (2, 3, 6, 7).
     const __m256i e01_45 = _mm256_unpacklo_epi32(c1, c0), e23_67 = _mm256_unpackhi_epi32(c1, c0);
