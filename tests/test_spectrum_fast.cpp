@@ -424,7 +424,8 @@ double heap_in_use() {
 // What one evaluation leaves allocated in a plan's workspace pool (the fine grid, its
 // transform, the slab buffers, the sorted copy of the pattern), measured on the heap,
 // against fast_memory_bytes (which leaves out the sorted copy: N records of Dim + 1
-// doubles and a 4-byte bucket index).
+// doubles, on whole 2 MiB pages where large enough, and a 4-byte bucket index; measured
+// on the heap too, by a sort of its own).
 template <int Dim>
 void check_memory_estimate(std::int64_t K, double tol, std::size_t N, bool crowded) {
   const auto p = patterns::Poisson<Dim>{3}(N, 0);
@@ -433,12 +434,19 @@ void check_memory_estimate(std::int64_t K, double tol, std::size_t N, bool crowd
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);  // one arena's worth of scratch, no other thread's caches
 #endif
+  const int W = plan.width();
+  const detail::SpreadLayout<Dim> layout(plan.fine_size(), W, (W + 3) / 4 * 4);
+  // The sorted copy, alone: N records and bucket indices, one offset per bucket.
+  double sorted = heap_in_use();
+  {
+    detail::SortedPoints<Dim> copy;
+    detail::sort_by_bucket<Dim>(detail::as_view(p), detail::WeightScale(detail::as_view(p)), layout, copy);
+    sorted = heap_in_use() - sorted;
+    // (at least its records and indices: a sort that allocated nothing would pass)
+    REQUIRE(sorted >= static_cast<double>(N) * (8.0 * (Dim + 1) + 4.0));
+  }
   const double before = heap_in_use();
   { const Spectrum<Dim> s = plan(p); }
-  // The sorted copy: N records and bucket indices, and one offset per bucket.
-  const int W = plan.width();
-  const double buckets = static_cast<double>(detail::SpreadLayout<Dim>(plan.fine_size(), W, (W + 3) / 4 * 4).buckets);
-  const double sorted = static_cast<double>(N) * (8.0 * (Dim + 1) + 4.0) + 8.0 * (buckets + 1.0);
   const double held = heap_in_use() - before - sorted;
 #if defined(_OPENMP)
   omp_set_num_threads(threads);
@@ -458,7 +466,6 @@ void check_memory_estimate(std::int64_t K, double tol, std::size_t N, bool crowd
   // slab boundary that may fall inside one (these uniform points balance on whole
   // groups: three buffers of S − 1 groups' rows).
   CHECK(estimate <= 3.0 * held);
-  const detail::SpreadLayout<Dim> layout(plan.fine_size(), W, (W + 3) / 4 * 4);
   const double inside_groups = Dim == 1 ? 0.0
                                         : 3.0 * 8.0 * static_cast<double>((layout.slabs - 1) * detail::SpreadLayout<Dim>::rows_per_bucket * layout.row_cells());
   if (crowded) CHECK(std::abs(estimate - inside_groups - held) <= 0.005 * held);
@@ -625,6 +632,71 @@ TEST_CASE("slabs share the spreading work where points crowd the seam", "[fast][
   // Uniform points: whole groups, and no worse than equal rows.
   check_balance<2>(patterns::Poisson<2>{5}(200000, 0), 256, 1e-9, false, 0.9);
 }
+
+#if FREQMC_CPU_DISPATCH
+namespace {
+
+/// The spreading's two versions (a build for a CPU without AVX2: the baseline loop and
+/// its AVX2 + FMA version, which spread_slab chooses on this CPU) into every slab of a
+/// layout, cell by cell. Both compute each tap by Horner's rule in degree d from the
+/// same coefficients (|s| ≤ 1, so |tap| ≤ H = max_j Σ_r |c_rj|, and its rounding is at
+/// most γ_2d·H with or without fusing), a term w·Π taps (Dim more roundings) and a cell
+/// as a sum of at most N terms in the same order (γ_N of Σ|terms|). So each version is
+/// within (Dim·2d + Dim + N)·u·H^Dim·Σ|w| of the exact cells (first order in u), and
+/// the two within twice that (Higham, Accuracy and Stability, §3.1 and §5.1). A tap
+/// in the wrong cell, or a wrong offset, is a difference of the order of |w|.
+template <int Dim, int W>
+void check_spreading_versions(const SamplingPattern<Dim>& p, std::int64_t n, double sigma) {
+  constexpr int Lanes = (W + 3) / 4 * 4;
+  const detail::KernelPolynomials poly(detail::es_kernel(W, sigma), Lanes, detail::kernel_degree(W));
+  detail::SpreadLayout<Dim> layout(n, W, Lanes);
+  detail::SortedPoints<Dim> sorted;
+  detail::sort_by_bucket<Dim>(detail::as_view(p), detail::WeightScale(detail::as_view(p)), layout, sorted);
+  layout.balance(sorted.bucket_start);
+  double H = 0.0, mass = 0.0;
+  for (int j = 0; j < Lanes; ++j) {
+    double h = 0.0;
+    for (int r = 0; r <= poly.degree; ++r) h += std::abs(poly.coefficients[static_cast<std::size_t>(r * Lanes + j)]);
+    H = std::max(H, h);
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) mass += std::abs(sorted.w(i));
+  const double u = 0x1.0p-53;
+  const double allowed = 2.0 * (Dim * 2.0 * poly.degree + Dim + static_cast<double>(p.size())) * u * std::pow(H, Dim) * mass;
+  double worst = 0.0, largest = 0.0;
+  for (std::int64_t s = 0; s < layout.slabs; ++s) {
+    const std::int64_t rows = layout.slab_rows(s), b0 = layout.slab_first_bucket(s), b1 = layout.slab_first_bucket(s + 1);
+    const auto cells = static_cast<std::size_t>(rows * layout.row_cells()) + Lanes;
+    std::vector<double> baseline(cells, 0.0), avx2(cells, 0.0);
+    const std::size_t first = sorted.bucket_start[static_cast<std::size_t>(b0)], last = sorted.bucket_start[static_cast<std::size_t>(b1)];
+    const std::int64_t row0 = layout.bucket_row(b0);
+    detail::spread_slab_loop<Dim, W, Lanes>(sorted, first, last, row0, rows, layout, poly, baseline.data());
+    detail::spread_slab_avx2<Dim, W, Lanes>(sorted, first, last, row0, rows, layout, poly, avx2.data());
+    for (std::size_t c = 0; c < cells; ++c) {
+      worst = std::max(worst, std::abs(baseline[c] - avx2[c]));
+      largest = std::max(largest, std::abs(baseline[c]));
+    }
+  }
+  INFO(Dim << "-D, n = " << n << ", W = " << W << ": H = " << H << ", Σ|w| = " << mass << ", largest cell " << largest
+           << ", worst difference " << worst << ", allowed " << allowed);
+  CHECK(largest > 0.01 * mass / static_cast<double>(p.size()));  // the points were spread
+  CHECK(worst <= allowed);
+}
+
+}  // namespace
+
+TEST_CASE("the spreading's AVX2 + FMA version agrees with its baseline to rounding", "[fast][dispatch]") {
+  if (!detail::cpu_runs_avx2_fma()) {
+    WARN("this CPU has no AVX2 + FMA: only the baseline spreading runs here");
+    return;
+  }
+  check_spreading_versions<1, 7>(patterns::Poisson<1>{2}(3000, 0), 600, 2.0);
+  check_spreading_versions<1, 16>(seam_band<1>(3000, 5), 600, 2.0);
+  check_spreading_versions<2, 6>(patterns::Poisson<2>{3}(3000, 0), 96, 2.0);
+  check_spreading_versions<2, 13>(seam_band<2>(3000, 6), 96, 2.0);
+  check_spreading_versions<3, 8>(patterns::Poisson<3>{4}(2000, 0), 40, 2.0);
+  check_spreading_versions<3, 15>(seam_band<3>(2000, 7), 40, 2.0);
+}
+#endif
 
 #if defined(_OPENMP)
 TEST_CASE("fast spectra are bit-identical for any thread count", "[fast][openmp]") {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // freqmc/sequences/cpu_dispatch.hpp — which vector instructions the running CPU has:
-// the runtime dispatch of the samplers' block draws (samplers/draws.hpp, fill()) and of
-// Philox blocks in SIMD lanes (philox_blocks.hpp).
+// the runtime dispatch of the samplers' block draws (samplers/draws.hpp, fill()), of
+// Philox blocks in SIMD lanes (philox_blocks.hpp), of Sobol' pattern fills (sobol.hpp)
+// and of the fast spectrum's spreading (spectrum/fast/spread.hpp).
 //
 // A renderer or a distribution ships one binary, built for generic x86-64 (SSE2). The
 // samplers' 32-bit hashes vectorize in SSE2 only at a high price (SSE2 has no 32-bit
@@ -13,9 +14,10 @@
 // them). Both versions compute the same integers and the same exact conversions:
 // the bits do not depend on which one ran.
 //
-// The AVX2 version has no FMA: without it a compiler cannot contract a·b + c into
-// one rounding, so samplers whose values are computed in floating point (Halton, the
-// lattice) give the same bits in both versions.
+// The samplers' AVX2 version has no FMA: without it a compiler cannot contract a·b + c
+// into one rounding, so samplers whose values are computed in floating point (Halton,
+// the lattice) give the same bits in both versions. The spreading, whose result is held
+// to an error bound and not to bits, has an AVX2 + FMA version (FREQMC_TARGET_AVX2_FMA).
 //
 // FREQMC_CPU_DISPATCH is 1 where that second version is built: GCC or Clang, x86-64,
 // host code, a build not already for AVX2 (there the one version is the AVX2 one),
@@ -33,6 +35,9 @@
 /// The attribute that compiles a function for AVX2, without FMA (only where
 /// FREQMC_CPU_DISPATCH is 1).
 #define FREQMC_TARGET_AVX2 __attribute__((target("avx2")))
+/// The attribute that compiles a function for AVX2 and FMA: for floating-point loops
+/// whose results are held to a bound, not to bits (the fast spectrum's spreading).
+#define FREQMC_TARGET_AVX2_FMA __attribute__((target("avx2,fma")))
 #else
 #define FREQMC_CPU_DISPATCH 0
 #endif
@@ -46,6 +51,14 @@ inline bool cpu_runs_avx2() noexcept {
   static const bool runs = [] {
     __builtin_cpu_init();  // idempotent; needed only before static constructors run
     return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return runs;
+}
+/// Whether the running CPU (and its OS) executes AVX2 and FMA: asked once per process.
+inline bool cpu_runs_avx2_fma() noexcept {
+  static const bool runs = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
   }();
   return runs;
 }

@@ -23,6 +23,7 @@
 #include "freqmc/core/error.hpp"
 #include "freqmc/core/pattern.hpp"
 #include "freqmc/sequences/cell.hpp"
+#include "freqmc/sequences/large_pages.hpp"
 #include "freqmc/spectrum/fast/cost.hpp"
 #include "freqmc/spectrum/weight_scale.hpp"
 
@@ -39,7 +40,10 @@ namespace detail {
 template <int Dim>
 struct SortedPoints {
   static constexpr int kRecord = Dim + 1;
-  std::vector<double> records;            // N × (Dim + 1)
+  // N × (Dim + 1), on huge pages where the OS gives them: the sort stores each point
+  // into one of thousands of buckets, each on a 4 KiB page of its own, more pages than
+  // the TLB holds (sequences/large_pages.hpp).
+  std::vector<double, LargePageAllocator<double>> records;
   std::vector<std::uint32_t> bucket;      // scratch: each point's bucket
   std::vector<std::size_t> bucket_start;  // points of bucket b: [bucket_start[b], bucket_start[b+1])
   double x(int axis, std::size_t i) const noexcept { return records[i * kRecord + static_cast<std::size_t>(axis)]; }
@@ -56,7 +60,7 @@ struct Tap {
   std::int64_t left;
   double offset;
 };
-inline Tap leftmost_tap(double x, double n, double half_width) noexcept {
+FREQMC_ALWAYS_INLINE Tap leftmost_tap(double x, double n, double half_width) noexcept {
   const double p = rounded_product(x, n);
   const double e = std::fma(x, n, -p);
   const double l = std::ceil(p - half_width);

@@ -19,7 +19,9 @@
 
 #include "freqmc/core/parallel.hpp"
 #include "freqmc/core/summation.hpp"
+#include "freqmc/sequences/cpu_dispatch.hpp"
 #include "freqmc/spectrum/fast/bucket_sort.hpp"
+#include "freqmc/spectrum/fast/quad.hpp"
 #include "freqmc/spectrum/fftw.hpp"
 #include "freqmc/spectrum/kernel.hpp"
 
@@ -32,27 +34,35 @@ namespace detail {
 
 /// Spreads the points of buckets [first, last) into the slab buffer whose row 0 is
 /// row `row0` of the last axis and which holds `rows` rows. W taps per axis, padded to
-/// Lanes (zero taps).
+/// Lanes (zero taps), in Lanes/4 quads.
 /// Kernel values are computed for batches of kBatch points at once, so that the
 /// Horner chains of different points overlap instead of waiting on each other.
+/// Inlined into spread_slab's versions (one per target: see spread_slab).
 template <int Dim, int W, int Lanes>
-void spread_slab(const SortedPoints<Dim>& pts, std::size_t first, std::size_t last, std::int64_t row0,
-                 [[maybe_unused]] std::int64_t rows, const SpreadLayout<Dim>& layout, const KernelPolynomials& poly,
-                 double* buffer) {
-  using Taps = Eigen::Array<double, Lanes, 1>;
+FREQMC_ALWAYS_INLINE void spread_slab_loop(const SortedPoints<Dim>& pts, std::size_t first, std::size_t last,
+                                           std::int64_t row0, [[maybe_unused]] std::int64_t rows,
+                                           const SpreadLayout<Dim>& layout, const KernelPolynomials& poly,
+                                           double* buffer) {
+  static_assert(Lanes % 4 == 0, "freqmc: the taps come in quads");
+  constexpr int Q = Lanes / 4;
+  constexpr auto kQuads = static_cast<std::size_t>(Q);
 #if defined(__AVX512F__)
   constexpr int kBatch = 8;
 #else
   // 16 vector registers (AVX2, SSE, NEON): the Horner chains of one axis of the batch
-  // (kBatch × Lanes/4 of them, 4 doubles each) must fit in about 12, or they spill.
-  constexpr int kBatch = std::max(1, std::min(8, 12 / ((Lanes + 3) / 4)));
+  // (kBatch × Q quads) must fit in about 12, or they spill.
+  constexpr int kBatch = std::max(1, std::min(8, 12 / Q));
 #endif
   const double n = static_cast<double>(layout.n), half = 0.5 * W;
   const int degree = poly.degree;
   const double* const c = poly.coefficients.data();
   const std::int64_t P = layout.padded, H = layout.halo, row_cells = layout.row_cells();
   constexpr auto kSlots = static_cast<std::size_t>(kBatch);
-  Taps kern[std::size_t{Dim}][kSlots];
+  // Axis 0's taps stay quads (held in registers for its rows); the other axes' taps are
+  // read one at a time, as row factors, so they are stored as doubles.
+  constexpr auto kOther = static_cast<std::size_t>(Dim > 1 ? Dim - 1 : 1);
+  Quad taps0[kSlots][kQuads];
+  double taps[kOther][kSlots][std::size_t{Lanes}];
   for (std::size_t i = first; i < last; i += kBatch) {
     const int m = static_cast<int>(std::min<std::size_t>(kBatch, last - i));
     std::int64_t index[kSlots] = {};
@@ -70,40 +80,80 @@ void spread_slab(const SortedPoints<Dim>& pts, std::size_t first, std::size_t la
           index[b] += (t.left + H) * (j == 0 ? 1 : P);
         }
       }
+    // Each tap is Σ_r c_r·s^r (s the offset), by Horner's rule: t ← t·s + c_r.
+    // The chains of one axis in a local array the compiler holds in registers (the
+    // loops over b and q have constant counts and are unrolled).
     for (int j = 0; j < Dim; ++j) {
-      for (int b = 0; b < kBatch; ++b) kern[j][b] = Eigen::Map<const Taps>(c + degree * Lanes);
+      Quad acc[kSlots][kQuads];
+      FREQMC_UNROLL for (int b = 0; b < kBatch; ++b) FREQMC_UNROLL for (int q = 0; q < Q; ++q)
+          load_quad(acc[b][q], c + degree * Lanes + 4 * q);
       for (int r = degree - 1; r >= 0; --r) {
-        const Eigen::Map<const Taps> cr(c + r * Lanes);
-        for (int b = 0; b < kBatch; ++b) kern[j][b] = kern[j][b] * offset[j][b] + cr;
+        const double* const cr = c + r * Lanes;
+        FREQMC_UNROLL for (int q = 0; q < Q; ++q) {
+          Quad coefficient;
+          load_quad(coefficient, cr + 4 * q);
+          FREQMC_UNROLL for (int b = 0; b < kBatch; ++b) acc[b][q] = acc[b][q] * offset[j][b] + coefficient;
+        }
+      }
+      FREQMC_UNROLL for (int b = 0; b < kBatch; ++b) FREQMC_UNROLL for (int q = 0; q < Q; ++q) {
+        if (j == 0)
+          taps0[b][q] = acc[b][q];
+        else
+          store_quad(taps[j - 1][b] + 4 * q, acc[b][q]);
       }
     }
+    // buffer += w·taps_0 ⊗ taps_1 (⊗ taps_2): rows of axis 0's taps, each scaled.
     for (int b = 0; b < m; ++b) {
       double* const base = buffer + index[b];
       const double weight = pts.w(i + static_cast<std::size_t>(b));
+      // Axis 0's taps held in registers (a copy through memory would stall the wide
+      // loads that follow it).
+      Quad k0[kQuads];
+      for (int q = 0; q < Q; ++q) k0[q] = taps0[b][q];
+      auto add_row = [&](double* row, double a) {
+        for (int q = 0; q < Q; ++q) {
+          Quad cells;
+          load_quad(cells, row + 4 * q);
+          cells = cells + a * k0[q];
+          store_quad(row + 4 * q, cells);
+        }
+      };
       if constexpr (Dim == 1) {
-        Eigen::Map<Taps>(base) += weight * kern[0][b];
+        add_row(base, weight);
+      } else if constexpr (Dim == 2) {
+        for (int r = 0; r < W; ++r) add_row(base + r * P, weight * taps[0][b][r]);
       } else {
-        // Axis 0's taps held in registers as quads (a copy of the Taps array would go
-        // through the stack in halves and stall the wide loads that follow it).
-        static_assert(Lanes % 4 == 0, "freqmc: the taps of axis 0 come in quads");
-        constexpr int Q = Lanes / 4;
-        using Quad = Eigen::Array<double, 4, 1>;
-        Quad k0[static_cast<std::size_t>(Q)];
-        for (int q = 0; q < Q; ++q) k0[q] = Eigen::Map<const Quad>(kern[0][b].data() + 4 * q);
-        auto add_row = [&](double* row, double a) {
-          for (int q = 0; q < Q; ++q) Eigen::Map<Quad>(row + 4 * q) += a * k0[q];
-        };
-        if constexpr (Dim == 2) {
-          for (int r = 0; r < W; ++r) add_row(base + r * P, weight * kern[1][b][r]);
-        } else {
-          for (int r2 = 0; r2 < W; ++r2) {
-            const double a2 = weight * kern[2][b][r2];
-            for (int r1 = 0; r1 < W; ++r1) add_row(base + (r2 * P + r1) * P, a2 * kern[1][b][r1]);
-          }
+        for (int r2 = 0; r2 < W; ++r2) {
+          const double a2 = weight * taps[1][b][r2];
+          for (int r1 = 0; r1 < W; ++r1) add_row(base + (r2 * P + r1) * P, a2 * taps[0][b][r1]);
         }
       }
     }
   }
+}
+
+#if FREQMC_CPU_DISPATCH
+/// spread_slab_loop compiled for AVX2 and FMA (chosen at run time by spread_slab).
+template <int Dim, int W, int Lanes>
+FREQMC_TARGET_AVX2_FMA __attribute__((noinline)) void spread_slab_avx2(
+    const SortedPoints<Dim>& pts, std::size_t first, std::size_t last, std::int64_t row0, std::int64_t rows,
+    const SpreadLayout<Dim>& layout, const KernelPolynomials& poly, double* buffer) {
+  spread_slab_loop<Dim, W, Lanes>(pts, first, last, row0, rows, layout, poly, buffer);
+}
+#endif
+
+/// Spreads the points of buckets [first, last) into the slab buffer (spread_slab_loop):
+/// in a build for a CPU without AVX2 (a generic x86-64 one), the loop's AVX2 + FMA
+/// version where the running CPU has them. The taps (leftmost_tap) are the same
+/// integers and offsets in both; the sums differ only by the fused roundings, within
+/// the same bound.
+template <int Dim, int W, int Lanes>
+void spread_slab(const SortedPoints<Dim>& pts, std::size_t first, std::size_t last, std::int64_t row0,
+                 std::int64_t rows, const SpreadLayout<Dim>& layout, const KernelPolynomials& poly, double* buffer) {
+#if FREQMC_CPU_DISPATCH
+  if (cpu_runs_avx2_fma()) return spread_slab_avx2<Dim, W, Lanes>(pts, first, last, row0, rows, layout, poly, buffer);
+#endif
+  spread_slab_loop<Dim, W, Lanes>(pts, first, last, row0, rows, layout, poly, buffer);
 }
 
 /// Adds a padded row (P = n + 2H + lanes cells, cell c belonging to (c − H) mod n) into
