@@ -183,8 +183,12 @@ def main():
                     best["freqmc"].append(info["one_shot_ms"])
                     best["freqmc_cold"].append(info["cold_ms"])
                     best["freqmc_reused"].append(info["reused_ms"])
-                    ms, r_fin = timed(lambda: fin(*coords, cw, shape if d > 1 else M, eps=tol, isign=-1, nthreads=threads))
-                    best["finufft"].append(ms)
+                    try:
+                        ms, r_fin = timed(lambda: fin(*coords, cw, shape if d > 1 else M, eps=tol, isign=-1,
+                                                      nthreads=threads))
+                        best["finufft"].append(ms)
+                    except RuntimeError as refusal:  # FINUFFT ≥ 2.6 refuses tolerances it deems out of reach
+                        r_fin, finufft_refusal = None, str(refusal)
                     ms, r_ducc = timed(lambda: ducc0.nufft.nu2u(points=cw, coord=coord, forward=True, epsilon=tol,
                                                                 nthreads=threads, out=np.empty(shape, np.complex128)))
                     best["ducc0"].append(ms)
@@ -194,15 +198,21 @@ def main():
                 row["freqmc_reused_ms"] = min(best["freqmc_reused"])
                 row["freqmc_width"] = info["width"]
                 row["freqmc_error"] = float(np.max(np.abs(sampled_freqmc(values) - exact)) / mass)
-                row["finufft_ms"] = min(best["finufft"])
-                row["finufft_error"] = float(np.max(np.abs(sampled_peer(r_fin) - exact)) / mass)
+                if r_fin is not None:
+                    row["finufft_ms"] = min(best["finufft"])
+                    row["finufft_error"] = float(np.max(np.abs(sampled_peer(r_fin) - exact)) / mass)
+                else:  # compared with ducc0 alone
+                    row["finufft_ms"], row["finufft_error"], row["finufft_refused"] = None, None, finufft_refusal
                 row["ducc0_ms"] = min(best["ducc0"])
                 row["ducc0_error"] = float(np.max(np.abs(sampled_peer(r_ducc) - exact)) / mass)
-                row["ratio"] = row["freqmc_ms"] / min(row["finufft_ms"], row["ducc0_ms"])
+                peers = [t for t in (row["finufft_ms"], row["ducc0_ms"]) if t is not None]
+                row["ratio"] = row["freqmc_ms"] / min(peers)
+                finufft_text = (f"finufft {row['finufft_ms']:7.1f} ms (err {row['finufft_error']:.1e})"
+                                if r_fin is not None else "finufft refused the tolerance")
                 rows.append(row)
                 print(f"{kind:>9} {d}-D N={N:>7} modes={M:>6}^{d} tol={tol:.0e} threads={threads}: "
                       f"freqmc {row['freqmc_ms']:7.1f} ms (cold {row['freqmc_cold_ms']:6.1f}, W={info['width']}, "
-                      f"err {row['freqmc_error']:.1e})  finufft {row['finufft_ms']:7.1f} ms (err {row['finufft_error']:.1e})"
+                      f"err {row['freqmc_error']:.1e})  {finufft_text}"
                       f"  ducc0 {row['ducc0_ms']:7.1f} ms (err {row['ducc0_error']:.1e})  ratio {row['ratio']:.2f}",
                       flush=True)
     if args.json:

@@ -633,6 +633,71 @@ TEST_CASE("slabs share the spreading work where points crowd the seam", "[fast][
   check_balance<2>(patterns::Poisson<2>{5}(200000, 0), 256, 1e-9, false, 0.9);
 }
 
+namespace {
+
+/// The bucket sort against its definition: bucket b holds exactly the points whose
+/// leftmost taps fall in it, in index order (weights w_i = i + 1, scaled by a power of
+/// two, so a record's weight names its point), whatever the thread count and however
+/// the ranges' lengths fall (N = 2^16 + 3 cuts into ranges of unequal lengths).
+template <int Dim>
+void check_sort_order(const SamplingPattern<Dim>& shape, std::int64_t n, int W) {
+  const std::size_t N = shape.size();
+  Eigen::VectorXd w(static_cast<Eigen::Index>(N));
+  for (std::size_t i = 0; i < N; ++i) w[static_cast<Eigen::Index>(i)] = static_cast<double>(i + 1);
+  const SamplingPattern<Dim> p(shape.points(), std::move(w));
+  const detail::SpreadLayout<Dim> layout(n, W, (W + 3) / 4 * 4);
+  const detail::WeightScale scale(detail::as_view(p));
+  // Each point's bucket, from its taps (the definition the spreading relies on).
+  std::vector<std::size_t> count(static_cast<std::size_t>(layout.buckets), 0), bucket_of(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    std::int64_t c[3] = {0, 0, 0};
+    for (int j = 0; j < Dim; ++j) c[j] = detail::leftmost_tap(p.point(i)[j], static_cast<double>(n), 0.5 * W).left;
+    const std::int64_t row = layout.wrap_row(c[Dim - 1]);
+    const std::int64_t b = layout.bucket_of(row, Dim == 3 ? c[1] + layout.halo : 0, Dim >= 2 ? c[0] + layout.halo : 0);
+    bucket_of[i] = static_cast<std::size_t>(b);
+    ++count[bucket_of[i]];
+  }
+#if defined(_OPENMP)
+  const int threads_before = omp_get_max_threads();
+#endif
+  for (int threads : {1, 2, 3}) {
+#if defined(_OPENMP)
+    omp_set_num_threads(threads);
+#else
+    if (threads > 1) break;
+#endif
+    detail::SortedPoints<Dim> sorted;
+    detail::sort_by_bucket<Dim>(detail::as_view(p), scale, layout, sorted);
+    std::size_t misplaced = 0, out_of_order = 0, wrong_count = 0;
+    for (std::size_t b = 0; b < count.size(); ++b) {
+      const std::size_t first = sorted.bucket_start[b], last = sorted.bucket_start[b + 1];
+      wrong_count += last - first != count[b];
+      for (std::size_t r = first; r < last; ++r) {
+        const auto i = static_cast<std::size_t>(scale.restore(sorted.w(r))) - 1;
+        misplaced += i >= N || bucket_of[i] != b;
+        if (r > first) out_of_order += !(sorted.w(r) > sorted.w(r - 1));
+      }
+    }
+    INFO(Dim << "-D, N = " << N << ", threads " << threads);
+    CHECK(wrong_count == 0);
+    CHECK(misplaced == 0);
+    CHECK(out_of_order == 0);
+  }
+#if defined(_OPENMP)
+  omp_set_num_threads(threads_before);
+#endif
+}
+
+}  // namespace
+
+TEST_CASE("the bucket sort puts each point in its bucket, in index order, for any thread count", "[fast][sort]") {
+  constexpr std::size_t N = (std::size_t{1} << 16) + 3;
+  check_sort_order<1>(seam_band<1>(N, 8), 4096, 9);  // a few hot buckets
+  check_sort_order<2>(seam_band<2>(N, 9), 256, 7);
+  check_sort_order<2>(patterns::Poisson<2>{6}(N, 0), 256, 12);
+  check_sort_order<3>(patterns::Poisson<3>{7}(N, 0), 48, 8);
+}
+
 #if FREQMC_CPU_DISPATCH
 namespace {
 

@@ -173,10 +173,10 @@ struct SpreadLayout {
 
 /// Counting sort of the pattern into `out` (whose vectors are reused across calls), the
 /// weights scaled by `weights`.
-/// Within a bucket, points keep their index order whatever the number of threads:
-/// with OpenMP the points are cut into one contiguous range per thread, each range
-/// counted, the offsets laid out bucket by bucket with the ranges in index order, and
-/// each range scattered into its own slots — the same records as the serial sort.
+/// Within a bucket, points keep their index order whatever the number of threads: from
+/// 2^16 points on, the points are cut into contiguous ranges (four per thread), each
+/// range counted, the offsets laid out bucket by bucket with the ranges in index order,
+/// and each range scattered into its own slots — the same records as the serial sort.
 template <int Dim, class View>
 void sort_by_bucket(const View& pattern, const WeightScale& weights, const SpreadLayout<Dim>& layout,
                     SortedPoints<Dim>& out) {
@@ -194,36 +194,59 @@ void sort_by_bucket(const View& pattern, const WeightScale& weights, const Sprea
     return static_cast<std::uint32_t>(layout.bucket_of(layout.wrap_row(t.left), c1, c0));
   };
   double* const records = out.records.data();
-  auto scatter = [&](std::size_t first, std::size_t last, std::size_t* next) {
-    for (std::size_t i = first; i < last; ++i) {
-      double* const r = records + next[out.bucket[i]]++ * SortedPoints<Dim>::kRecord;
-      for (int j = 0; j < Dim; ++j) r[j] = pattern.coordinate(j, i);
-      r[Dim] = weights.scale(pattern.weight(i));
-    }
+  auto place = [&](std::size_t i, std::size_t* next) {
+    double* const r = records + next[out.bucket[i]]++ * SortedPoints<Dim>::kRecord;
+    for (int j = 0; j < Dim; ++j) r[j] = pattern.coordinate(j, i);
+    r[Dim] = weights.scale(pattern.weight(i));
   };
-  int ranges = 1;
-#if defined(_OPENMP)
-  if (N >= (std::size_t{1} << 16)) ranges = std::max(1, std::min(omp_get_max_threads(), 64));
-#endif
-  if (ranges == 1) {
+  if (N < (std::size_t{1} << 16)) {
     for (std::size_t i = 0; i < N; ++i) ++out.bucket_start[(out.bucket[i] = bucket_of(i)) + 1];
     for (std::size_t b = 1; b <= buckets; ++b) out.bucket_start[b] += out.bucket_start[b - 1];
     std::vector<std::size_t> next(out.bucket_start.begin(), out.bucket_start.end() - 1);
-    scatter(0, N, next.data());
+    for (std::size_t i = 0; i < N; ++i) place(i, next.data());
     return;
   }
-  // next[t·B + b]: the next slot of range t in bucket b. Work-shared loops over the
-  // ranges (not one range per thread of a team, which may be smaller than asked for:
+  // Each part (one per thread) is kInterleave consecutive ranges, visited a point of
+  // each at a time with counters of their own: where points crowd a few buckets (the
+  // seam), consecutive points hit the same counter, and one range's increments were a
+  // chain through memory (load, add, store, the next load waiting on the store); four
+  // ranges are four chains that overlap.
+  constexpr int kInterleave = 4;
+  int parts = 1;
+#if defined(_OPENMP)
+  parts = std::max(1, std::min(omp_get_max_threads(), 64));
+#endif
+  const int ranges = parts * kInterleave;
+  // next[r·B + b]: the next slot of range r in bucket b. Work-shared loops over the
+  // parts (not one part per thread of a team, which may be smaller than asked for:
   // nested regions, OMP_DYNAMIC), with the offsets laid out in between.
   std::vector<std::size_t> next(static_cast<std::size_t>(ranges) * buckets, 0);
-  auto range_first = [&](int t) { return N * static_cast<std::size_t>(t) / static_cast<std::size_t>(ranges); };
+  auto range_first = [&](int r) { return N * static_cast<std::size_t>(r) / static_cast<std::size_t>(ranges); };
+  // f(i, slots of i's range) for every point of part t: the ranges' points in turn while
+  // each has one, then the rest of each (the lengths differ by at most one). The ends
+  // are taken before the loops: the counters are size_t, as N is, so a compiler must
+  // assume that an increment may change N and recompute them (a 64-bit division).
+  auto for_part = [&](int t, auto&& f) {
+    std::size_t at[kInterleave], end[kInterleave];
+    std::size_t* slots[kInterleave];
+    std::size_t common = N;
+    for (int u = 0; u < kInterleave; ++u) {
+      const int r = t * kInterleave + u;
+      at[u] = range_first(r);
+      end[u] = range_first(r + 1);
+      slots[u] = next.data() + static_cast<std::size_t>(r) * buckets;
+      common = std::min(common, end[u] - at[u]);
+    }
+    for (std::size_t k = 0; k < common; ++k)
+      for (int u = 0; u < kInterleave; ++u) f(at[u] + k, slots[u]);
+    for (int u = 0; u < kInterleave; ++u)
+      for (std::size_t i = at[u] + common; i < end[u]; ++i) f(i, slots[u]);
+  };
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
-  for (int t = 0; t < ranges; ++t) {
-    std::size_t* const mine = next.data() + static_cast<std::size_t>(t) * buckets;
-    for (std::size_t i = range_first(t); i < range_first(t + 1); ++i) ++mine[out.bucket[i] = bucket_of(i)];
-  }
+  for (int t = 0; t < parts; ++t)
+    for_part(t, [&](std::size_t i, std::size_t* count) { ++count[out.bucket[i] = bucket_of(i)]; });
   std::size_t running = 0;
   for (std::size_t b = 0; b < buckets; ++b) {
     out.bucket_start[b] = running;
@@ -237,7 +260,7 @@ void sort_by_bucket(const View& pattern, const WeightScale& weights, const Sprea
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
-  for (int t = 0; t < ranges; ++t) scatter(range_first(t), range_first(t + 1), next.data() + static_cast<std::size_t>(t) * buckets);
+  for (int t = 0; t < parts; ++t) for_part(t, place);
 }
 
 }  // namespace detail
