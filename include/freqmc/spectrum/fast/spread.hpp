@@ -47,7 +47,8 @@ FREQMC_ALWAYS_INLINE void spread_slab_loop(const SortedPoints<Dim>& pts, std::si
   constexpr int Q = Lanes / 4;
   constexpr auto kQuads = static_cast<std::size_t>(Q);
 #if defined(__AVX512F__)
-  constexpr int kBatch = 8;
+  // 32 vector registers: the batch's chains (kBatch × Q quads) in about 24.
+  constexpr int kBatch = std::max(1, std::min(8, 24 / Q));
 #else
   // 16 vector registers (AVX2, SSE, NEON): the Horner chains of one axis of the batch
   // (kBatch × Q quads) must fit in about 12, or they spill.
