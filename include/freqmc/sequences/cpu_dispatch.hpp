@@ -56,10 +56,7 @@ inline bool cpu_runs_avx2() noexcept {
 }
 /// Whether the running CPU (and its OS) executes AVX2 and FMA: asked once per process.
 inline bool cpu_runs_avx2_fma() noexcept {
-  static const bool runs = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
-  }();
+  static const bool runs = cpu_runs_avx2() && __builtin_cpu_supports("fma") != 0;
   return runs;
 }
 #endif

@@ -107,8 +107,7 @@ FREQMC_ALWAYS_INLINE void spread_slab_loop(const SortedPoints<Dim>& pts, std::si
     for (int b = 0; b < m; ++b) {
       double* const base = buffer + index[b];
       const double weight = pts.w(i + static_cast<std::size_t>(b));
-      // Axis 0's taps held in registers (a copy through memory would stall the wide
-      // loads that follow it).
+      // Point b's axis-0 taps, loaded once for all its rows.
       Quad k0[kQuads];
       for (int q = 0; q < Q; ++q) k0[q] = taps0[b][q];
       auto add_row = [&](double* row, double a) {
